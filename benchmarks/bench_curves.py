@@ -65,7 +65,9 @@ from bench_evaluate import (  # noqa: E402
     check_parameters,
     control_points,
     machine_lines,
+    ms,
     parameters,
+    timing_settings,
 )
 from cagd import curves  # noqa: E402
 
@@ -290,11 +292,6 @@ def run_hodograph(b: np.ndarray, t: np.ndarray, exact: Exact, scale: Fraction, t
     return result
 
 
-def _ms(seconds: float) -> str:
-    ms = seconds * 1e3
-    return f"{ms:.4f}" if ms < 1 else f"{ms:.3f}" if ms < 100 else f"{ms:.1f}"
-
-
 def _table(header, rows) -> list[str]:
     widths = [max(len(x) for x in col) for col in zip(header, *rows)]
     line = lambda cells: "  ".join(x.rjust(w) for x, w in zip(cells, widths))  # noqa: E731
@@ -305,7 +302,7 @@ def format_tables(results) -> list[str]:
     point_rows = [
         [
             r["operation"], str(r["degree"]),
-            _ms(r["cagd"]["seconds"]), _ms(r["bezier"]["seconds"]),
+            ms(r["cagd"]["seconds"]), ms(r["bezier"]["seconds"]),
             f"{r['cagd']['seconds'] / r['bezier']['seconds']:.2f}",
             f"{r['cagd']['error_ulps']:.2f}", f"{r['bezier']['error_ulps']:.2f}",
         ]
@@ -315,7 +312,7 @@ def format_tables(results) -> list[str]:
     hodo_rows = [
         [
             str(r["degree"]), f"{r['points']:,}",
-            _ms(r["cagd"]["seconds"]), _ms(r["bezier"]["seconds"]), _ms(r["bezier_vec"]["seconds"]),
+            ms(r["cagd"]["seconds"]), ms(r["bezier"]["seconds"]), ms(r["bezier_vec"]["seconds"]),
             f"{r['cagd']['seconds'] / r['bezier']['seconds']:.3f}",
             f"{r['cagd']['seconds'] / r['bezier_vec']['seconds']:.2f}",
             f"{r['cagd']['error_ulps']:.2f}", f"{r['bezier']['error_ulps']:.2f}",
@@ -365,12 +362,7 @@ def parse_args(argv=None):
 def main(argv=None):
     """Run the benchmark, print the machine and the tables, return the list of results."""
     args = parse_args(argv)
-    timing = {
-        "budget": args.budget,
-        "min_repeats": 2 if args.quick else 5,
-        "max_repeats": 3 if args.quick else 50,
-        "min_repeat_time": 0.002 if args.quick else 0.02,
-    }
+    timing = timing_settings(args.quick, args.budget)
     wall = time.perf_counter()
     print("Bézier curve operations, planar (d = 2): cagd vs bezier")
     for line in machine_lines():

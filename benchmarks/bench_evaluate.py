@@ -233,7 +233,8 @@ def machine_lines() -> list[str]:
     ]
 
 
-def _ms(seconds: float) -> str:
+def ms(seconds: float) -> str:
+    """Milliseconds with about four significant digits (shared with bench_curves.py)."""
     ms = seconds * 1e3
     return f"{ms:.4f}" if ms < 1 else f"{ms:.3f}" if ms < 100 else f"{ms:.1f}"
 
@@ -252,7 +253,7 @@ def format_table(results) -> list[str]:
         rows.append(
             [
                 str(r["degree"]), f"{r['points']:,}",
-                _ms(c["seconds"]), "skipped*" if d_skipped else _ms(d["seconds"]), _ms(z["seconds"]),
+                ms(c["seconds"]), "skipped*" if d_skipped else ms(d["seconds"]), ms(z["seconds"]),
                 f"{c['seconds'] / z['seconds']:.2f}",
                 "-" if d_skipped else f"{d['seconds'] / z['seconds']:.2f}",
                 f"{c['error_ulps']:.2f}", "-" if d_skipped else f"{d['error_ulps']:.2f}",
@@ -264,6 +265,16 @@ def format_table(results) -> list[str]:
     out = [line(header), line(["-" * w for w in widths])]
     out += [line(row) for row in rows]
     return out
+
+
+def timing_settings(quick: bool, budget: float) -> dict:
+    """How long each cell of a table is timed (shared with bench_curves.py)."""
+    return {
+        "budget": budget,
+        "min_repeats": 2 if quick else 5,
+        "max_repeats": 3 if quick else 50,
+        "min_repeat_time": 0.002 if quick else 0.02,
+    }
 
 
 def parse_args(argv=None):
@@ -291,12 +302,7 @@ def parse_args(argv=None):
 def main(argv=None):
     """Run the benchmark, print the machine and the table, return the list of results."""
     args = parse_args(argv)
-    timing = {
-        "budget": args.budget,
-        "min_repeats": 2 if args.quick else 5,
-        "max_repeats": 3 if args.quick else 50,
-        "min_repeat_time": 0.002 if args.quick else 0.02,
-    }
+    timing = timing_settings(args.quick, args.budget)
     wall = time.perf_counter()
     print("Bézier curve evaluation, planar (d = 2): cagd vs bezier")
     for line in machine_lines():
