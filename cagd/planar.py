@@ -45,6 +45,7 @@ __all__ = [
     "curve_is_convex",
     "inflection_quadratic",
     "inflections",
+    "curvature_sign_changes",
     "cusps",
     "self_intersection",
 ]
@@ -314,6 +315,34 @@ def inflections(points, *, all_real: bool = False) -> np.ndarray:
     q = -(Bf + math.copysign(sq, Bf)) / 2
     roots = [q / Af, Cf / q]
     return _in_domain(roots, all_real)
+
+
+def curvature_sign_changes(points) -> np.ndarray:
+    """Parameters in [0, 1] where the signed curvature of a planar Bézier curve of any degree
+    changes sign (its inflections; :func:`inflections` gives them in closed form for cubics).
+
+    They are the real roots of ``x'y'' - y'x''``, whose Bernstein coefficients are products of
+    those of the derivatives (:func:`cagd.bernstein.multiply`), found as roots of the power form
+    and kept where the sign really changes: a double root is a touch, not an inflection.
+    Floats, sorted.
+
+    >>> curvature_sign_changes([[0, 0], [1, 1], [2, -1], [3, 0]]).tolist()   # an S-curve
+    [0.5]
+    """
+    b = _planar(points, "curvature_sign_changes", exact=False).astype(float)
+    if b.shape[0] < 3:
+        return np.zeros(0)  # a point or a segment has no curvature to change sign
+    d1, d2 = bernstein.derivative(b, 1), bernstein.derivative(b, 2)
+    cross = bernstein.multiply(d1[:, 0], d2[:, 1]) - bernstein.multiply(d1[:, 1], d2[:, 0])
+    power = bernstein.to_power(cross)
+    scale = np.abs(power).max()
+    if scale == 0:
+        return np.zeros(0)  # on a straight line
+    power = np.polynomial.polynomial.polytrim(power, 1e-12 * scale)
+    roots = np.polynomial.polynomial.polyroots(power) if len(power) > 1 else np.zeros(0)
+    t = np.sort(roots.real[(np.abs(roots.imag) < 1e-9) & (roots.real >= 0) & (roots.real <= 1)])
+    sides = bernstein.evaluate(cross, np.clip(np.stack([t - 1e-6, t + 1e-6]), 0, 1))
+    return t[sides[0] * sides[1] < 0]
 
 
 def cusps(points, *, all_real: bool = False, rtol: float = 1e-9) -> np.ndarray:

@@ -385,6 +385,24 @@ def test_inflections_against_numerical_roots(seed):
     assert inside.tolist() == [t for t in formula.tolist() if 0 <= t <= 1]
 
 
+@pytest.mark.parametrize("seed", range(12))
+def test_curvature_sign_changes_of_cubics_are_their_inflections(seed):
+    b = np.random.default_rng(seed).normal(size=(4, 2))
+    np.testing.assert_allclose(planar.curvature_sign_changes(b), planar.inflections(b), atol=1e-9)
+
+
+@pytest.mark.parametrize("seed", range(8))
+def test_curvature_sign_changes_of_quintics_against_bisection(seed):
+    b = np.random.default_rng(100 + seed).normal(size=(6, 2))
+    numerical = _roots_by_bisection(lambda t: _curvature_numerator(b, t), 0.0, 1.0)
+    np.testing.assert_allclose(planar.curvature_sign_changes(b), numerical, atol=1e-7)
+
+
+def test_curvature_sign_changes_of_segments_and_lines_are_none():
+    assert planar.curvature_sign_changes([[0, 0], [1, 1]]).size == 0
+    assert planar.curvature_sign_changes([[0, 0], [1, 1], [3, 3], [4, 4]]).size == 0
+
+
 @SETTINGS
 @given(
     st.fractions(min_value=-1, max_value=2, max_denominator=12),

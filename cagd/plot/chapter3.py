@@ -9,15 +9,18 @@ of that operation.
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 from bokeh.models import Span
 
-from .. import bernstein, curves, splines
+from .. import bernstein, curves, planar, splines
 from . import style
 from .figure import Choice, Figure, LinearMap, Slider, register
 
 T = np.linspace(0.0, 1.0, 121)
 CUBIC = np.array([[0.0, 0.0], [0.25, 0.9], [0.8, 1.0], [1.0, 0.1]])
+_SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
 
 def _xy(points) -> dict:
@@ -110,8 +113,9 @@ def subdivision_figure(t0: float = 0.5):
 
     fig = Figure("S2.5-subdivision", compute, [Slider("t0", "t₀", -0.5, 1.5, 0.05, t0)],
                  caption="Subdivision: the de Casteljau points at t₀ are the control points of the "
-                         "two pieces of the curve, on [0, t₀] and on [t₀, 1]. For t₀ > 1 (or < 0) the "
-                         "first piece extends the curve beyond its end: extrapolation.",
+                         "two pieces of the curve, on [0, t₀] and on [t₀, 1]. For t₀ outside [0, 1] the "
+                         "pieces reach beyond the ends of the curve (past b₃ for t₀ > 1, back past b₀ "
+                         "for t₀ < 0): extrapolation.",
                  alt="A cubic Bézier curve split at t0 into two coloured pieces, each with its own "
                      "control polygon; a slider moves t0 from −0.5 to 1.5 and the control points "
                      "can be dragged.")
@@ -404,26 +408,50 @@ LOW_DEGREE_POINTS = {
 }
 
 
-def _degree_figure(n: int):
-    def compute(points=LOW_DEGREE_POINTS[n]):
-        return {"points": _xy(points), "curve": _curve(points)}
+HULL_FILL = "#dcebf7"  # a pale, opaque sky blue: overlapping triangles look like one region
 
-    shape = {1: "a segment", 2: "a parabola", 3: "a cubic", 4: "a quartic"}[n]
-    fig = Figure(f"S2.3-degree-{n}", compute,
-                 caption=f"A Bézier curve of degree {n}: {shape}. It starts at b₀, ends at b_{n}, is "
-                         f"tangent there to the first and last edges, and stays in the convex hull of "
-                         f"its control points. Drag them.",
+
+def _triangles(n: int) -> list:
+    """Every triangle (i, j, k), i < j < k, of the points b_0, ..., b_n.
+
+    In the plane the convex hull of points is the union of these triangles (Carathéodory),
+    and each triangle's vertices are a selection of the points, so, unlike the hull's vertex
+    list, they follow a drag linearly (a 0/1 matrix times the points).
+    """
+    return list(itertools.combinations(range(n + 1), 3))
+
+
+def _degree_figure(n: int):
+    triangles = _triangles(n)
+
+    def compute(points=LOW_DEGREE_POINTS[n]):
+        points = np.asarray(points, dtype=float)
+        out = {"points": _xy(points), "curve": _curve(points)}
+        out.update({f"hull {m}": _xy(points[list(ijk)]) for m, ijk in enumerate(triangles)})
+        return out
+
+    if n == 1:
+        caption = ("A Bézier curve of degree 1 is the segment from b₀ to b₁: here the curve, the control "
+                   "polygon and the convex hull of the control points coincide. Drag the points.")
+    else:
+        shape = {2: "an arc of a parabola", 3: "a cubic", 4: "a quartic"}[n]
+        caption = (f"A Bézier curve of degree {n}: {shape}. It starts at b₀, ends at b{str(n).translate(_SUB)}, "
+                   "is tangent there to the first and last edges, and stays in the convex hull of its "
+                   "control points (shaded). Drag the control points: the hull follows them.")
+    fig = Figure(f"S2.3-degree-{n}", compute, caption=caption,
                  alt=f"A Bézier curve of degree {n} with its {n + 1} draggable control points and the "
-                     f"control polygon.")
+                     f"control polygon" + ("." if n == 1 else ", over the shaded convex hull of the points."))
     p = style.new_plot(f"degree {n}", x_range=(-0.3, 1.3), y_range=(-0.45, 1.3), x_label="x", y_label="y",
-                       height=260, tools="reset,save")
-    p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH)
-    src = fig.source("points")
-    p.line("x", "y", source=src, color=style.POLYGON, line_width=style.POLYGON_WIDTH)
-    handles = p.scatter("x", "y", source=src, size=style.POINT_SIZE, color=style.POLYGON, fill_color="white",
-                        line_width=2)
-    fig.draggable(p, "points", {"points": ("x", "y")}, maps=_xy_maps("curve", bernstein.basis_matrix(n, T)),
-                  pinned=(), renderer=handles)
+                       height=290, tools="reset,save")
+    maps = _xy_maps("curve", bernstein.basis_matrix(n, T))
+    for m, ijk in enumerate(triangles):  # under everything else: drawn first
+        p.patch("x", "y", source=fig.source(f"hull {m}"), fill_color=HULL_FILL, fill_alpha=1, line_alpha=0,
+                **({"legend_label": "convex hull"} if m == 0 else {}))
+        maps += _xy_maps(f"hull {m}", np.eye(n + 1)[list(ijk)])
+    p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="P")
+    handles = _control_points(p, fig)
+    style.legend_below(p)
+    fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
 
@@ -500,3 +528,67 @@ def de_casteljau2_figure(t: float = 0.4):
 def de_casteljau4_figure(t: float = 0.4):
     """S2.4: de Casteljau for degree 4."""
     return _de_casteljau_figure(LOW_DEGREE_POINTS[4], t, "S2.4-de-casteljau-4")
+
+
+# -- C3.T3.3: convexity preservation ----------------------------------------------------------
+
+#: A quartic arch; its middle point b_2 = (0.5, h) moves along a vertical line.
+CONVEX_QUARTIC = np.array([[0.0, 0.0], [0.05, 0.8], [0.5, 1.2], [0.75, 1.0], [1.1, 0.27]])
+
+
+def _convexity_verdict(points, inflections) -> str:
+    polygon, curve = planar.polygon_is_convex(points), planar.curve_is_convex(points)
+    if polygon and curve:
+        return "convex polygon ✓, so a convex curve ✓ (Liu's theorem)"
+    if curve:
+        return "polygon NOT convex ✗, yet the curve is convex ✓: the converse fails"
+    where = ", ".join(f"{t:.2f}" for t in inflections)
+    count = f"{len(inflections)} inflection{'s' if len(inflections) != 1 else ''}"
+    return (f"polygon NOT convex ✗, curve NOT convex ✗: {count} at t = {where}" if inflections.size
+            else "polygon NOT convex ✗, curve NOT convex ✗")
+
+
+@register
+def curve_convexity_figure(h: float = 1.2):
+    """C3.T3.3: a convex polygon gives a convex curve, but a convex curve may have a dented polygon."""
+
+    def compute(h):
+        points = CONVEX_QUARTIC.copy()
+        points[2, 1] = h
+        inflections = planar.curvature_sign_changes(points)
+        return {"points": _xy(points), "b2": _xy(points[2:3]), "curve": _curve(points),
+                "curvature": {"x": T, "y": curves.curvature(points, T)},
+                "inflections": _xy(curves.evaluate(points, inflections).reshape(-1, 2)),
+                "inflection t": {"x": inflections, "y": np.zeros_like(inflections)},
+                "verdict": {"text": [f"h = {h:.2f}: " + _convexity_verdict(points, inflections)]}}
+
+    fig = Figure("C3.T3.3-convexity", compute, [Slider("h", "height h of b₂", -0.4, 1.9, 0.05, h)],
+                 caption="Convexity preservation. The control point b₂ = (0.5, h) moves up and down. "
+                         "For 0.95 ≤ h ≤ 1.5 the polygon, closed by the dashed chord b₄b₀, is convex, and "
+                         "so is the curve. For 0.15 ≤ h ≤ 0.9 the polygon is dented at b₂ but the curve "
+                         "stays convex: the converse of the theorem fails. Further down, or higher up, "
+                         "the signed curvature (second plot) changes sign at inflection points (red dots).",
+                 alt="Left: a quartic Bézier curve with its control polygon, closed by a dashed chord, "
+                     "and a green middle control point that a slider moves along a dotted vertical line; "
+                     "red dots mark inflection points. Right: the signed curvature of the curve "
+                     "against t. A line of text says whether the polygon and the curve are convex.")
+    p = style.new_plot("convex polygon, convex curve?", x_range=(-0.15, 1.25), y_range=(-0.55, 2.0),
+                       x_label="x", y_label="y", tools="reset,save")
+    p.line([0.5, 0.5], [-0.4, 1.9], color=style.PALETTE["green"], line_dash="dotted", legend_label="path of b₂")
+    ends = CONVEX_QUARTIC[[-1, 0]]
+    p.line(ends[:, 0], ends[:, 1], color=style.POLYGON, line_dash="dashed", line_width=1.2,
+           legend_label="closing chord")
+    p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="P")
+    _control_points(p, fig)
+    p.scatter("x", "y", source=fig.source("b2"), size=style.POINT_SIZE, color=style.PALETTE["green"])
+    p.scatter("x", "y", source=fig.source("inflections"), size=10, color=style.WARNING)
+    # the legend's swatch, drawn from a point that is never on screen (the inflections may be none)
+    p.scatter([np.nan], [np.nan], size=10, color=style.WARNING, legend_label="inflection")
+    style.legend_below(p, ncols=3)
+    k = style.new_plot("signed curvature κ(t)", x_range=(-0.02, 1.02), y_range=(-10, 3), x_label="t",
+                       y_label="κ", tools="reset,save")
+    k.add_layout(Span(location=0, dimension="width", line_color="#888888"))
+    k.line("x", "y", source=fig.source("curvature"), color=style.CURVE, line_width=2)
+    k.scatter("x", "y", source=fig.source("inflection t"), size=10, color=style.WARNING)
+    fig.layout = fig.with_readout("verdict", style.side_by_side(p, k))
+    return fig

@@ -1,0 +1,139 @@
+"""What the Chapter 3 figures show, checked independently of the figure code with cagd.
+
+* C3.T3.3: the convexity figure's verdicts at every slider stop, against a fine sampling of
+  the signed curvature and a supporting-line test of the arc closed by its chord; the three
+  kinds of stops (convex polygon and curve; dented polygon, convex curve; inflections) occur.
+* S2.3, C3.3: the shaded hull of the degree 2-4 figures is a union of triangles; in the plane
+  that union is the convex hull (Carathéodory), checked on random points.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from cagd import curves
+from cagd.plot import chapter3
+
+FINE = np.linspace(0.0, 1.0, 20001)
+
+
+def _curvature_sign_changes(points) -> int:
+    kappa = curves.curvature(points, FINE)
+    signs = np.sign(kappa[np.abs(kappa) > 1e-9])
+    return int(np.count_nonzero(np.diff(signs)))
+
+
+def _arc_is_convex_by_supporting_lines(points, samples: int = 400) -> bool:
+    """The arc closed by its chord bounds a convex region iff every tangent line of the arc
+    and the chord's line leave all of the arc on one side (sampled; tolerance for rounding)."""
+    t = np.linspace(0.0, 1.0, samples + 1)
+    p = curves.evaluate(points, t)
+    v = curves.evaluate(curves.derivative(points, 1), t)
+    # z-component of v_k x (p_j - p_k) for every k, j
+    side = v[:, None, 0] * (p[None, :, 1] - p[:, None, 1]) - v[:, None, 1] * (p[None, :, 0] - p[:, None, 0])
+    chord = p[-1] - p[0]
+    chord_side = chord[0] * (p[:, 1] - p[0, 1]) - chord[1] * (p[:, 0] - p[0, 0])
+    tol = 1e-9
+    left = np.all(side >= -tol) and np.all(chord_side <= tol)
+    right = np.all(side <= tol) and np.all(chord_side >= -tol)
+    return bool(left or right)
+
+
+def _polygon_is_convex_by_hull(points) -> bool:
+    """Closed polygon convex iff every vertex is a hull vertex, met in the polygon's cyclic order."""
+    hull = [tuple(v) for v in curves.convex_hull(points)]
+    order = [tuple(p) for p in points]
+    if sorted(hull) != sorted(order):
+        return False
+    k = hull.index(order[0])
+    ccw = hull[k:] + hull[:k]
+    cw = [ccw[0]] + ccw[1:][::-1]
+    return order in (ccw, cw)
+
+
+def _quartic(h):
+    points = chapter3.CONVEX_QUARTIC.copy()
+    points[2, 1] = h
+    return points
+
+
+@pytest.mark.parametrize("h", chapter3.curve_convexity_figure().controls[0].grid)
+def test_C3_T3_3_convexity_figure_verdicts_at_every_stop(h):
+    # C3.T3.3 (Liu): the figure's text and red dots agree with cagd's curvature, computed here
+    data = chapter3.curve_convexity_figure().compute(h=h)
+    text = data["verdict"]["text"][0]
+    points = _quartic(h)
+    polygon = _polygon_is_convex_by_hull(points)
+    changes = _curvature_sign_changes(points)
+    curve = _arc_is_convex_by_supporting_lines(points)
+    assert curve == (changes == 0)
+    assert ("convex polygon ✓" in text) == polygon
+    assert ("curve is convex ✓" in text or "convex curve ✓" in text) == curve
+    assert not (polygon and not curve)  # the theorem
+    assert len(data["inflections"]["x"]) == len(data["inflection t"]["x"]) == changes
+    for t in data["inflection t"]["x"]:  # the marked parameters are where κ changes sign
+        kappa = curves.curvature(points, [max(t - 1e-4, 0), min(t + 1e-4, 1)])
+        assert kappa[0] * kappa[1] < 0
+    np.testing.assert_allclose(np.column_stack([data["inflections"]["x"], data["inflections"]["y"]]),
+                               curves.evaluate(points, data["inflection t"]["x"]).reshape(-1, 2), atol=1e-14)
+
+
+def test_C3_T3_3_convexity_figure_reaches_the_three_cases():
+    # C3.T3.3: the slider shows the theorem (convex polygon => convex curve) and that the converse
+    # fails (dented polygon, convex curve), and non-convex curves with inflections
+    cases = {}
+    for h in chapter3.curve_convexity_figure().controls[0].grid:
+        points = _quartic(h)
+        cases.setdefault((_polygon_is_convex_by_hull(points), _curvature_sign_changes(points)), []).append(h)
+    assert set(cases) == {(True, 0), (False, 0), (False, 2), (False, 1)}
+    assert min(cases[(True, 0)]) == 0.95 and max(cases[(True, 0)]) == 1.5
+    assert min(cases[(False, 0)]) == 0.15 and max(cases[(False, 0)]) == 0.9
+    assert chapter3.curve_convexity_figure().controls[0].value in cases[(True, 0)]  # it opens on the theorem
+
+
+def _in_triangle(q, a, b, c, tol=1e-12):
+    def cross(o, u, v):
+        return (u[..., 0] - o[0]) * (v[..., 1] - o[1]) - (u[..., 1] - o[1]) * (v[..., 0] - o[0])
+    d1, d2, d3 = cross(a, b, q), cross(b, c, q), cross(c, a, q)
+    return ((d1 >= -tol) & (d2 >= -tol) & (d3 >= -tol)) | ((d1 <= tol) & (d2 <= tol) & (d3 <= tol))
+
+
+def _in_convex_polygon(q, hull, tol=1e-12):
+    """q inside the counter-clockwise convex polygon hull (cagd's hull vertices)."""
+    inside = np.ones(len(q), dtype=bool)
+    for a, b in zip(hull, np.roll(hull, -1, axis=0)):
+        inside &= (b[0] - a[0]) * (q[:, 1] - a[1]) - (b[1] - a[1]) * (q[:, 0] - a[0]) >= -tol
+    return inside
+
+
+@pytest.mark.parametrize("count", [3, 4, 5, 7])
+def test_S2_3_union_of_triangles_is_the_convex_hull(count):
+    # S2.3, C3.3: the degree figures shade all triangles b_i b_j b_k; their union is the hull
+    rng = np.random.default_rng(count)
+    for _ in range(20):
+        points = rng.normal(size=(count, 2))
+        test = rng.uniform(points.min(0) - 0.3, points.max(0) + 0.3, size=(4000, 2))
+        union = np.zeros(len(test), dtype=bool)
+        for i, j, k in chapter3._triangles(count - 1):
+            union |= _in_triangle(test, points[i], points[j], points[k])
+        hull = _in_convex_polygon(test, curves.convex_hull(points))
+        assert np.array_equal(union, hull)
+        assert 0 < hull.sum() < len(test)
+
+
+@pytest.mark.parametrize("n", [1, 2, 3, 4])
+def test_S2_3_degree_figures_shade_every_triangle_of_the_points(n):
+    # S2.3: "control polygon and convex hull shown": one source per triangle, its vertices the
+    # control points i < j < k, also after the points are moved
+    builder = getattr(chapter3, f"degree{n}_figure")
+    fig = builder()
+    moved = chapter3.LOW_DEGREE_POINTS[n] + np.random.default_rng(n).uniform(-0.4, 0.4, (n + 1, 2))
+    data = fig.compute(points=moved)
+    triangles = list(itertools.combinations(range(n + 1), 3))
+    assert sorted(k for k in data if k.startswith("hull")) == sorted(f"hull {m}" for m in range(len(triangles)))
+    for m, ijk in enumerate(triangles):
+        np.testing.assert_array_equal(np.column_stack([data[f"hull {m}"]["x"], data[f"hull {m}"]["y"]]),
+                                      moved[list(ijk)])
