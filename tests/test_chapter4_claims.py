@@ -4,7 +4,9 @@ Each test carries the content ID (see ``CONTENT.md``) in its name and in a comme
 source is exact the check is exact: in Fractions, and for λ0 = 4(√2 - 1)/3 in the field Q(√2)
 (``exact.QSqrt2``). The references are computed here from the definitions (power forms
 expanded by hand, cross products, polyline intersections), never taken from the code under
-test. The rational-curve claims of C4.4 are in ``test_rational.py``.
+test. The rational-curve claims of C4.4 are in ``test_rational.py``; what the figures of
+Štampar's Section 3 show (standard form, elevation, equal Farin ratios; S3, S3.2) is checked
+in ``test_chapter4_figures.py``.
 
 Slips of the source checked here: C4.2 — A/64 bounds ε but the maximum is A/432; C4.6 — the
 conic condition ``b0 - 3b1 + 3b2 - b3 = 0`` must be read in homogeneous coordinates
@@ -668,3 +670,12 @@ def test_C4_bad_input_is_refused_by_name():
         circle.classify_curve([[0, 0], [1, 1], [2, 0]])
     with pytest.raises(ValueError, match=r"points must be the control points of a planar cubic"):
         circle.singular_point(np.zeros((4, 3)))
+
+
+def test_C4_1_one_slider_step_from_lambda0_costs_thirty_times_the_error():
+    # the page: at 16/30 and 17/30 max |ε| is about 0.02 and 0.015, some thirty times that at λ0
+    t = np.linspace(0, 1, 200001)
+    worst = {lam: np.abs(circle.radial_error(lam, t)).max() for lam in (16 / 30, 17 / 30, circle.LAMBDA0)}
+    assert math.isclose(worst[16 / 30], 0.02, rel_tol=1e-9)  # at t = 1/2: (4 + 3λ)²/32 − 1 = −1/50
+    assert math.isclose(worst[17 / 30], 0.015, rel_tol=0.03)
+    assert 25 < worst[17 / 30] / worst[circle.LAMBDA0] < worst[16 / 30] / worst[circle.LAMBDA0] < 40

@@ -17,9 +17,10 @@ from html import escape
 
 import numpy as np
 import pytest
+from bokeh.models import Div
 
 from cagd import bernstein, operator
-from cagd.plot import REGISTRY, Choice, Figure, Slider, chapter2
+from cagd.plot import REGISTRY, Choice, Figure, Handles, Slider, chapter2
 from figure_data import assert_same_columns
 
 FIGURE_IDS = sorted(REGISTRY)
@@ -99,6 +100,37 @@ def test_drag_maps_agree_with_compute(fid):
                 np.testing.assert_allclose(got, expected[m.target][m.column], rtol=1e-12, atol=1e-12)
 
 
+def _handle_figures():
+    return [f for f in FIGURE_IDS if REGISTRY[f]().drag is not None and REGISTRY[f]().drag.handles is not None]
+
+
+def test_a_figure_has_draggable_farin_points():  # S3.2, Štampar fig. 17
+    assert "S3.2-farin-points" in _handle_figures()
+
+
+@pytest.mark.parametrize("fid", _handle_figures())
+def test_handle_stops_and_factors_agree_with_compute(fid):
+    """What the browser does when a handle is dropped (select the nearest stop of each handle,
+    multiply the stops' factors into a column of the points) gives a state in which compute
+    (cagd) puts every handle exactly on its chosen stop: for Farin points, the weights made from
+    the ratios are the weights of those Farin points (S3.2)."""
+    fig = REGISTRY[fid]()
+    h = fig.drag.handles
+    n, stops = h.factors.shape
+    rng = np.random.default_rng(3)
+    for ks in [np.zeros(n, int), np.full(n, stops - 1), *rng.integers(0, stops, (20, n))]:
+        column = np.concatenate([[1.0], np.cumprod(h.factors[np.arange(n), ks])])
+        data = dict(fig.sources[fig.drag.points].data, **{h.column: column})
+        expected = fig.compute(**fig.drag_values(data))[h.source]
+        np.testing.assert_allclose(np.column_stack([expected["x"], expected["y"]]), h.tracks[np.arange(n), ks],
+                                   rtol=0, atol=1e-12)
+
+
+def test_handles_need_tracks_and_factors_of_matching_shapes():
+    with pytest.raises(ValueError, match=r"tracks must have shape \(n, K, 2\) and factors \(n, K\)"):
+        Handles("farin", np.zeros((3, 5, 2)), np.ones((3, 4)))
+
+
 def test_slider_grid_and_nearest():
     s = Slider("eps", "ε", -2, 2, 0.05, 1.02)
     assert s.value == 1.0 and len(s.grid) == 81 and s.grid[0] == -2 and s.grid[-1] == 2
@@ -111,6 +143,34 @@ def test_slider_grid_and_nearest():
         Choice("f", "f", ["a", "b"], "c")
     with pytest.raises(ValueError, match="caption and an alt"):
         Figure("x", lambda: {}, caption="", alt="")
+
+
+def test_slider_with_an_extra_stop_reaches_it():  # λ0 = 4(√2 − 1)/3 between two stops of 1/30
+    lam0 = 4 * (2 ** 0.5 - 1) / 3
+    s = Slider("lam", "λ", 0, 3, 1 / 30, 0.55, extra=(lam0,))
+    assert len(s.grid) == 92 and s.grid[17:19] == [lam0, round(17 / 30, 12)] and s.value == lam0
+    assert s.widget_grid == list(range(92)) and s.from_widget(17) == lam0 and s.from_widget(18.0) == s.grid[18]
+    assert not s.integer
+    with pytest.raises(ValueError, match="strictly between start and end"):
+        Slider("lam", "λ", 0, 3, 1 / 30, 0.5, extra=(3.0,))
+    with pytest.raises(ValueError, match="takes no extra stops"):
+        Slider("w", "w", 0.1, 5, 0.1, 1, bind=("w", 1), extra=(0.55,))
+
+
+def test_slider_with_extra_stops_in_both_modes():
+    """The static page moves over the stops' indices and labels them by value; live mode is a
+    selection slider over the values themselves; compute gets the value either way."""
+    s = Slider("lam", "λ", 0, 1, 0.5, 0.3, extra=(0.3,))
+    fig = Figure("x", lambda lam: {"label": {"text": [f"{lam}"]}}, [s], caption="c", alt="a")
+    bokeh_slider, = fig._bokeh_controls()
+    assert (bokeh_slider.start, bokeh_slider.end, bokeh_slider.step, bokeh_slider.value) == (0, 3, 1, 1)
+    assert list(bokeh_slider.format.args["values"]) == [0.0, 0.3, 0.5, 1.0]
+    fig.layout = fig.with_readout("label", Div())
+    box = fig.live()
+    widget = box.cagd_controls["lam"]
+    assert widget.value == 0.3 and [v for _, v in widget.options] == [0.0, 0.3, 0.5, 1.0]
+    widget.value = 0.5
+    assert fig.sources["label"].data["text"] == ["0.5"]
 
 
 # -- live mode ----------------------------------------------------------------------------

@@ -5,15 +5,18 @@ A figure is
 * ``compute(**values) -> {source: {column: array}}`` — a function that calls :mod:`cagd`
   and returns everything the plots draw, for one value of each control;
 * named Bokeh ``ColumnDataSource``s filled from ``compute`` and the plots that draw them;
-* its controls: :class:`Slider` (a uniform grid of numbers), :class:`Choice` (a few labelled
-  options), or one draggable set of points (:meth:`Figure.draggable`).
+* its controls: :class:`Slider` (a uniform grid of numbers, plus special stops if needed),
+  :class:`Choice` (a few labelled options), or one draggable set of points
+  (:meth:`Figure.draggable`), possibly moved through :class:`Handles` that slide along tracks.
 
 **Static** mode (the HTML book, no kernel): ``compute`` is run in Python for every
 combination of control values and the results ("frames") are embedded in the page; a small
 ``CustomJS`` only *selects* the frame of the current values. For dragging, the figure's data
 are linear in the dragged coordinates; ``cagd`` supplies the matrices and the browser
-multiplies them by the dragged values. Both pieces of JavaScript are generic and live in this
-file, and the browser tests compare their results with ``compute``.
+multiplies them by the dragged values. Handles (Farin points) snap to the nearest of their
+cagd-computed stops and multiply the stops' factors into a column of the points. All the
+JavaScript is generic and lives in this file, and the browser tests compare its results with
+``compute``.
 
 **Live** mode (JupyterLab): ipywidgets replace the Bokeh controls and their observers call
 ``compute`` in Python, so any value (not only the grid) can be chosen; the Bokeh layout is
@@ -34,10 +37,10 @@ from typing import Callable
 
 import numpy as np
 from bokeh.layouts import column, row
-from bokeh.models import ColumnDataSource, CustomJS, Div, PointDrawTool, Select
+from bokeh.models import ColumnDataSource, CustomJS, CustomJSTickFormatter, Div, PointDrawTool, Select
 from bokeh.models import Slider as BokehSlider
 
-__all__ = ["Slider", "Choice", "LinearMap", "Figure", "show", "setup", "mode", "REGISTRY", "register"]
+__all__ = ["Slider", "Choice", "LinearMap", "Handles", "Figure", "show", "setup", "mode", "REGISTRY", "register"]
 
 #: figure id -> builder (a function with defaults for every argument); filled by @register.
 REGISTRY: dict[str, Callable[[], "Figure"]] = {}
@@ -51,7 +54,11 @@ def register(builder):
 
 @dataclass
 class Slider:
-    """A numeric control on the uniform grid ``start, start + step, ..., end``."""
+    """A numeric control on the uniform grid ``start, start + step, ..., end``, plus ``extra`` stops.
+
+    ``extra`` adds special values between the grid's stops (λ0 = 4(√2 − 1)/3 on a λ slider, say);
+    such a slider moves over the index of its stops and shows the value through a formatter.
+    """
 
     name: str  # the keyword of ``compute``
     label: str  # the symbol shown to the reader: "t", "ε", "n", "k" ...
@@ -62,6 +69,7 @@ class Slider:
     #: ``(column, index)``: the slider sets one entry of the dragged points' source (a weight
     #: w_i, say) instead of selecting frames; see :meth:`Figure.draggable`.
     bind: tuple | None = None
+    extra: tuple = ()
 
     def __post_init__(self):
         if not self.step > 0 or not self.end > self.start:
@@ -69,17 +77,33 @@ class Slider:
         count = round((self.end - self.start) / self.step)
         if not math.isclose(self.start + count * self.step, self.end, rel_tol=1e-9, abs_tol=1e-12):
             raise ValueError(f"slider {self.name!r}: (end - start) must be a multiple of step")
+        self.extra = tuple(float(v) for v in self.extra)
+        if not all(self.start < v < self.end for v in self.extra):
+            raise ValueError(f"slider {self.name!r}: extra stops must lie strictly between start and end")
+        if self.extra and self.bind is not None:
+            raise ValueError(f"slider {self.name!r}: a slider bound to a column takes no extra stops")
         self.value = self.nearest(self.value)
 
     @property
     def integer(self) -> bool:
-        return all(float(v).is_integer() for v in (self.start, self.step))
+        return not self.extra and all(float(v).is_integer() for v in (self.start, self.step))
 
     @property
     def grid(self) -> list:
         count = round((self.end - self.start) / self.step)
         values = [round(self.start + k * self.step, 12) for k in range(count + 1)]
+        if self.extra:
+            return sorted(set(values) | set(self.extra))
         return [int(v) for v in values] if self.integer else values
+
+    @property
+    def widget_grid(self) -> list:
+        """The values the page's slider takes: the grid, or the index of each stop with ``extra``."""
+        return list(range(len(self.grid))) if self.extra else self.grid
+
+    def from_widget(self, value):
+        """The value meant by the page's slider position (the stop's value for an index slider)."""
+        return self.grid[int(round(value))] if self.extra else value
 
     def nearest(self, value):
         """The grid value closest to ``value`` (what the static page shows for it)."""
@@ -131,11 +155,39 @@ class LinearMap:
 
 
 @dataclass
+class Handles:
+    """Points that slide along tracks computed by ``cagd`` and set one column of the dragged points.
+
+    Handle i (a row of source ``source``) stops only at ``tracks[i][k]`` (``tracks`` has shape
+    ``(n, K, 2)``). After a drag the browser *selects* the stop nearest to the handle and sets
+    ``points[column]`` to the running product ``1, f_0, f_0 f_1, ..., f_0 ... f_(n-1)`` of the
+    factors ``f_i = factors[i][k_i]`` of the chosen stops (a multiplication); then the maps of
+    :meth:`Figure.draggable` follow as after any drag. With the Farin points of a rational curve
+    as handles and the weight ratios ``w_(i+1) / w_i`` of each stop as factors, this is how
+    dragging a Farin point sets the weights (S3.2). ``compute`` must put the handles where the
+    resulting column says (the browser tests check that it does).
+    """
+
+    source: str
+    tracks: object  # (n, K, 2): the stops of each handle
+    factors: object  # (n, K): the factor each stop contributes to the running product
+    column: str = "w"
+
+    def __post_init__(self):
+        self.tracks = np.asarray(self.tracks, dtype=float)
+        self.factors = np.asarray(self.factors, dtype=float)
+        if self.tracks.ndim != 3 or self.tracks.shape[2] != 2 or self.factors.shape != self.tracks.shape[:2]:
+            raise ValueError(f"handles {self.source!r}: tracks must have shape (n, K, 2) and factors (n, K); "
+                             f"got {self.tracks.shape} and {self.factors.shape}")
+
+
+@dataclass
 class _Drag:
     points: str  # the source of the dragged points
     parameters: dict  # compute keyword -> columns of the points source, e.g. {"a": ("y",)}
     pinned: dict  # columns that stay put, e.g. {"x": i/n}
     maps: list  # LinearMap
+    handles: Handles | None = None  # when the reader drags these instead of the points
 
 
 _FRAME_INDEX_JS = """
@@ -211,6 +263,44 @@ points.data = Object.assign({}, points.data, {[column]: values});
 """
 
 
+_HANDLES_JS = """
+// A handle moved: put every handle on the nearest stop of its track (a selection), then set the
+// points' column to the running product of the factors of those stops (a multiplication).
+const hx = handles.data.x, hy = handles.data.y;
+const x = [], y = [], product = [1];
+let snapped = false;
+for (let i = 0; i < hx.length; i++) {
+  const tx = tracks_x[i], ty = tracks_y[i];
+  let best = Infinity, k = 0;
+  for (let j = 0; j < tx.length; j++) {
+    const d = (tx[j] - hx[i]) ** 2 + (ty[j] - hy[i]) ** 2;
+    if (d < best) { best = d; k = j; }
+  }
+  x.push(tx[k]); y.push(ty[k]);
+  snapped = snapped || tx[k] !== hx[i] || ty[k] !== hy[i];
+  product.push(product[i] * factors[i][k]);
+}
+if (snapped) handles.data = Object.assign({}, handles.data, {x, y});
+const old = points.data[column];
+if (product.some((v, i) => v !== old[i])) points.data = Object.assign({}, points.data, {[column]: product});
+"""
+
+
+_STOP_LABEL_JS = """
+// the value of the stop at this index, as _stop_label() writes it in Python
+const v = values[Math.round(tick)];
+return Number(v.toPrecision(4)).toString();
+"""
+
+
+def _stop_label(value: float) -> str:
+    return f"{float(f'{value:.4g}'):g}"
+
+
+def _widget_grid(control) -> list:
+    return control.widget_grid if isinstance(control, Slider) else control.grid
+
+
 _READOUT_JS = """
 const text = String(source.data.text[0]);
 div.text = text.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
@@ -269,7 +359,7 @@ class Figure:
             self.sources[name] = ColumnDataSource(dict(self._initial[name]), name=f"{self.id}/{name}")
         return self.sources[name]
 
-    def draggable(self, plot, points: str, parameters, *, maps, pinned=("x",), renderer=None):
+    def draggable(self, plot, points: str, parameters, *, maps, pinned=("x",), renderer=None, handles=None):
         """Let the reader drag the glyphs of source ``points`` in ``plot``.
 
         ``parameters`` maps ``compute`` keywords to columns of ``points``: ``{"a": "y"}`` (a
@@ -279,17 +369,24 @@ class Figure:
         sources follow, computed by the browser from matrices that ``cagd`` supplies; compute
         with the dragged values must give the same numbers (the tests check it). Columns in
         ``pinned`` snap back after a drag. The figure's other controls may only choose the
-        matrices of the maps (``LinearMap.matrix`` as a function of them).
+        matrices of the maps (``LinearMap.matrix`` as a function of them). With ``handles``
+        (:class:`Handles`) the reader drags those instead, and they set a column of the points.
         """
         src = self.source(points)
         plot.name = f"{self.id}/drag-plot"  # lets the browser tests find where to drag
         params = {k: (v,) if isinstance(v, str) else tuple(v) for k, v in parameters.items()}
         self.drag = _Drag(points, params, {c: np.asarray(src.data[c], dtype=float) for c in pinned},
-                          list(maps))
+                          list(maps), handles)
         for m in self.drag.maps:
             self.source(m.target)  # create it, or fail early with a clear message
+        dragged = src
+        if handles is not None:
+            dragged = self.source(handles.source)
+            if handles.column not in src.data or len(dragged.data["x"]) + 1 != len(src.data[handles.column]):
+                raise ValueError(f"figure {self.id!r}: {len(dragged.data['x'])} handles set the column "
+                                 f"{handles.column!r} of {points!r}, which needs one more entry")
         tool = PointDrawTool(renderers=[renderer] if renderer else [r for r in plot.renderers
-                                                                     if r.data_source is src],
+                                                                     if r.data_source is dragged],
                              add=False, drag=True)
         plot.add_tools(tool)
         plot.toolbar.active_tap = tool
@@ -323,8 +420,15 @@ class Figure:
             maps.append([self.sources[m.target], m.column, index_of[key], m.input, m.weights])
         return CustomJS(args=dict(points=self.sources[self.drag.points], pinned=self.drag.pinned,
                                   maps=maps, matrix_sets=matrix_sets, controls=widgets,
-                                  grids=[c.grid for c in self.frame_controls]),
+                                  grids=[_widget_grid(c) for c in self.frame_controls]),
                         code=_DRAG_JS)
+
+    def _handles_callback(self) -> CustomJS:
+        h = self.drag.handles
+        return CustomJS(args=dict(handles=self.sources[h.source], points=self.sources[self.drag.points],
+                                  column=h.column, tracks_x=list(h.tracks[:, :, 0]),
+                                  tracks_y=list(h.tracks[:, :, 1]), factors=list(h.factors)),
+                        code=_HANDLES_JS)
 
     def with_readout(self, source: str, layout):
         """``layout`` under a line of text that shows ``source``'s ``text`` column.
@@ -350,7 +454,12 @@ class Figure:
         widgets, bound = [], []
         for c in self.controls:
             name = f"{self.id}/control/{c.name}"
-            if isinstance(c, Slider):
+            if isinstance(c, Slider) and c.extra:  # moves over the stops' indices, shows their values
+                widgets.append(BokehSlider(title=c.label, start=0, end=len(c.grid) - 1, step=1,
+                                           value=c.grid.index(c.value), name=name, sizing_mode="stretch_width",
+                                           max_width=420, format=CustomJSTickFormatter(
+                                               args=dict(values=c.grid), code=_STOP_LABEL_JS)))
+            elif isinstance(c, Slider):
                 widgets.append(BokehSlider(title=c.label, start=c.start, end=c.end, step=c.step,
                                            value=c.value, name=name, sizing_mode="stretch_width",
                                            max_width=420))
@@ -364,13 +473,15 @@ class Figure:
         if self.drag is not None:
             callback = self._drag_callback(widgets)
             self.sources[self.drag.points].js_on_change("data", callback)
+            if self.drag.handles is not None:
+                self.sources[self.drag.handles.source].js_on_change("data", self._handles_callback())
             for c, w in bound:
                 column, index = c.bind
                 w.js_on_change("value", CustomJS(args=dict(points=self.sources[self.drag.points], slider=w,
                                                            column=column, index=index), code=_BIND_JS))
         elif widgets:
             frames = _changing_columns(self.frames(), list(self.sources))
-            callback = CustomJS(args=dict(controls=widgets, grids=[c.grid for c in self.controls],
+            callback = CustomJS(args=dict(controls=widgets, grids=[_widget_grid(c) for c in self.controls],
                                           frames=frames, sources=dict(self.sources)), code=_FRAMES_JS)
         for w in widgets:
             w.js_on_change("value", callback)
@@ -394,13 +505,19 @@ class Figure:
 
         # dragging stays with BokehJS and the cagd matrices of draggable(); after a control moves,
         # Python recomputes every source with compute (bound sliders first set their point)
+        if self.drag is not None and self.drag.handles is not None:  # selections and products only
+            self.sources[self.drag.handles.source].js_on_change("data", self._handles_callback())
         if self.drag is not None and not self.frame_controls:
             self.sources[self.drag.points].js_on_change("data", self._drag_callback([]))
         elif self.drag is not None:  # the matrices depend on a control only Python knows here
             self.sources[self.drag.points].on_change("data", lambda attr, old, new: redraw())
         controls = []
         for c in self.controls:
-            if isinstance(c, Slider):
+            if isinstance(c, Slider) and c.extra:
+                w = widgets.SelectionSlider(options=[(_stop_label(v), v) for v in c.grid], value=c.value,
+                                            description=c.label, continuous_update=True,
+                                            layout=widgets.Layout(width="min(100%, 420px)"))
+            elif isinstance(c, Slider):
                 cls = widgets.IntSlider if c.integer else widgets.FloatSlider
                 w = cls(value=c.value, min=c.start, max=c.end, step=c.step, description=c.label,
                         continuous_update=True, layout=widgets.Layout(width="min(100%, 420px)"))

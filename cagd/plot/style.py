@@ -36,7 +36,8 @@ def series_color(i: int) -> str:
 
 
 def new_plot(title: str = "", *, x_range=(-0.05, 1.05), y_range=None, height: int = HEIGHT,
-             x_label: str = "t", y_label: str = "", tools: str = "pan,wheel_zoom,reset,save"):
+             x_label: str = "t", y_label: str = "", tools: str = "pan,wheel_zoom,reset,save",
+             y_axis_type: str = "linear"):
     """A Bokeh figure in the book's style, stretching to the page width (laptop or phone)."""
     kwargs = {"y_range": y_range} if y_range is not None else {}
     p = _bokeh_figure(
@@ -47,6 +48,7 @@ def new_plot(title: str = "", *, x_range=(-0.05, 1.05), y_range=None, height: in
         max_width=MAX_WIDTH,
         tools=tools,
         toolbar_location="above",
+        y_axis_type=y_axis_type,
         **kwargs,
     )
     p.toolbar.logo = None
@@ -59,6 +61,13 @@ def new_plot(title: str = "", *, x_range=(-0.05, 1.05), y_range=None, height: in
     p.grid.grid_line_alpha = 0.35
     p.background_fill_color = "#ffffff"
     return p
+
+
+def control_polygon(p, source, legend_label: str | None = "control polygon", size: int = 8):
+    """Draw a control polygon (source columns x, y): black edges and hollow vertices."""
+    kwargs = {"legend_label": legend_label} if legend_label else {}
+    p.line("x", "y", source=source, color=POLYGON, line_width=POLYGON_WIDTH, **kwargs)
+    return p.scatter("x", "y", source=source, color=POLYGON, fill_color="white", size=size)
 
 
 def legend_below(p, ncols: int = 3):

@@ -429,6 +429,13 @@ _POINT_XY_JS = """
 }
 """
 
+# scroll the Bokeh plot of that name into the middle of the window
+_SCROLL_TO_PLOT_JS = """(plot) => { for (const doc of Bokeh.documents) {
+    const m = doc.get_model_by_name(plot); if (!m) continue;
+    const walk = (v) => { if (!v) return null; if (v.model === m) return v;
+      for (const c of (v.child_views || [])) { const f = walk(c); if (f) return f; } return null; };
+    for (const r of Bokeh.index.roots) { const v = walk(r); if (v) { v.el.scrollIntoView({block: 'center'}); return; } } } }"""
+
 # true once the named source's first (x, y) differs from `xy0` in every document holding it
 _MOVED_JS = """
 ([name, xy0]) => { const d = window.Bokeh.documents.map(doc => doc.get_model_by_name(name))
@@ -480,12 +487,7 @@ def test_live_drag_with_slider_in_jupyterlab():
 
         # (2) drag control point 1 with the mouse: Python recomputes P(t) at the current t
         plot = f"{DC_FIGURE}/drag-plot"
-        page.evaluate("""(plot) => { for (const doc of Bokeh.documents) {
-            const m = doc.get_model_by_name(plot); if (!m) continue;
-            const walk = (v) => { if (!v) return null; if (v.model === m) return v;
-              for (const c of (v.child_views || [])) { const f = walk(c); if (f) return f; } return null; };
-            for (const r of Bokeh.index.roots) { const v = walk(r); if (v) { v.el.scrollIntoView({block: 'center'}); return; } } } }""",
-                      plot)
+        page.evaluate(_SCROLL_TO_PLOT_JS, plot)
         page.wait_for_timeout(300)  # let the scroll (and JupyterLab's windowing) settle
         xy = page.evaluate(_POINT_XY_JS, [plot, DC_POINTS, 1])
         assert xy is not None, f"no Bokeh view of {plot!r}"
@@ -512,3 +514,84 @@ def test_live_drag_with_slider_in_jupyterlab():
         assert float(readout.text_content()) == pytest.approx(t)
 
     _in_jupyterlab(DC_PAGE, scenario)
+
+
+RC_PAGE = "rational-curves.md"
+QC_FIGURE = "C4.1-quarter-circle"
+FARIN_FIGURE = "S3.2-farin-points"
+
+
+def _xy(data) -> np.ndarray:
+    return np.column_stack([data["x"], data["y"]])
+
+
+@pytest.mark.browser
+def test_live_lambda0_stop_and_farin_drag_in_jupyterlab():
+    """Chapter 4 live. The λ slider (an ipywidgets SelectionSlider: λ0 is a stop of its own)
+    starts at λ0 and one step right is 17/30, recomputed by Python. Dragging a Farin point
+    along its edge runs the handles' callback (nearest stop, product of ratios) in BokehJS:
+    the weights must then be cagd's weights of the Farin points where the handles stopped."""
+    from cagd import bernstein, circle, rational
+    from cagd.plot import chapter4
+
+    curve, farin = f"{QC_FIGURE}/curve", f"{FARIN_FIGURE}/farin"
+    points_name, rational_curve = f"{FARIN_FIGURE}/points", f"{FARIN_FIGURE}/curve"
+
+    def scenario(page, wait, remaining):
+        wait("the widgets render and BokehJS holds both figures",
+             "(names) => !!document.querySelector('.widget-slider') && !!window.Bokeh"
+             " && !!window.Bokeh.documents"
+             " && names.every(n => window.Bokeh.documents.some(d => d.get_model_by_name(n) !== null))",
+             60, arg=[curve, farin], polling=250)
+
+        # (1) λ starts at λ0 exactly; ArrowRight goes to the next stop, 17/30
+        start = page.evaluate(_SOURCE_JS, curve)
+        assert len(start) == 1
+        np.testing.assert_allclose(_xy(start[0]), bernstein.evaluate(
+            circle.quarter_circle_cubic(circle.LAMBDA0), chapter4.T), rtol=0, atol=1e-12)
+        slider = _figure_slider(page, remaining, QC_FIGURE, "λ")
+        readout = slider.locator(".widget-readout")
+        assert readout.text_content().strip() == "0.5523"
+        handle = slider.locator(".noUi-handle")
+        handle.focus()
+        handle.press("ArrowRight")
+        wait("the λ readout shows the next stop", "(el) => el.textContent.trim() === '0.5667'", 10,
+             arg=readout.element_handle())
+        wait(f"the kernel's observer updates {curve!r}", _MOVED_JS, 30,
+             arg=[curve, [start[0]["x"][1], start[0]["y"][1]]], polling=100)
+        page.wait_for_timeout(300)
+        moved = page.evaluate(_SOURCE_JS, curve)
+        np.testing.assert_allclose(_xy(moved[0]), bernstein.evaluate(
+            circle.quarter_circle_cubic(17 / 30), chapter4.T), rtol=0, atol=1e-12)
+
+        # (2) drag Farin point 0 most of the way toward b_1
+        plot = f"{FARIN_FIGURE}/drag-plot"
+        page.evaluate(_SCROLL_TO_PLOT_JS, plot)
+        page.wait_for_timeout(300)
+        before = page.evaluate(_SOURCE_JS, points_name)
+        xy = page.evaluate(_POINT_XY_JS, [plot, farin, 0])
+        b1 = page.evaluate(_POINT_XY_JS, [plot, points_name, 1])
+        assert xy is not None and b1 is not None, f"no Bokeh view of {plot!r}"
+        page.mouse.move(*xy)
+        page.mouse.down()
+        for k in range(1, 7):  # along the edge, in small steps as a hand would
+            f = 0.1 * k
+            page.mouse.move(xy[0] + f * (b1[0] - xy[0]), xy[1] + f * (b1[1] - xy[1]), steps=3)
+        page.mouse.up()
+        wait("the weights follow the drag",
+             "([name, w]) => Bokeh.documents.map(d => d.get_model_by_name(name)).filter(m => m)"
+             ".every(m => Array.from(m.data.w).some((v, i) => v !== w[i]))", 30,
+             arg=[points_name, before[0]["w"]], polling=100)
+        page.wait_for_timeout(300)
+        shown = page.evaluate(_SOURCE_JS, farin)[0]
+        weights = np.asarray(page.evaluate(_SOURCE_JS, points_name)[0]["w"])
+        stops = chapter4.farin_points_figure().drag.handles.tracks
+        for i, point in enumerate(_xy(shown)):  # every handle sits on a stop of its own edge
+            assert np.abs(stops[i] - point).sum(axis=1).min() < 1e-12, f"Farin point {i} is off its stops"
+        np.testing.assert_allclose(weights, rational.weights_from_farin_points(chapter4.FARIN_CUBIC, _xy(shown)),
+                                   rtol=1e-9)
+        assert weights[1] > 2 * before[0]["w"][1], "moving f_0 toward b_1 must raise w_1"
+        np.testing.assert_allclose(_xy(page.evaluate(_SOURCE_JS, rational_curve)[0]),
+                                   rational.evaluate(chapter4.FARIN_CUBIC, weights, chapter4.T), rtol=0, atol=1e-9)
+
+    _in_jupyterlab(RC_PAGE, scenario)

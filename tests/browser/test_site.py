@@ -97,9 +97,14 @@ def _open(browser, url):
     return context, page, problems, figures
 
 
+def _meant(control, widget_value):
+    """The value a control's widget stands for (a slider with extra stops shows an index)."""
+    return control.from_widget(widget_value) if isinstance(control, Slider) else widget_value
+
+
 def _expected(fig, shown: dict) -> dict:
     """compute at what the page shows: its frame controls (on the grid) and dragged points."""
-    values = {c.name: c.nearest(shown["controls"][c.name]) for c in fig.frame_controls}
+    values = {c.name: c.nearest(_meant(c, shown["controls"][c.name])) for c in fig.frame_controls}
     if fig.drag is not None:
         values.update(fig.drag_values(shown["sources"][fig.drag.points]))
     return fig.compute(**values)
@@ -183,7 +188,8 @@ def test_every_slider_and_menu_changes_the_figure_to_cagds_values(browser, serve
                     if isinstance(control, Slider):
                         handle = page.evaluate_handle(
                             "n => cagdFindView(n).shadow_el.querySelector('.noUi-handle')", name).as_element()
-                        key = "ArrowLeft" if before["controls"][control.name] >= control.end else "ArrowRight"
+                        at_end = _meant(control, before["controls"][control.name]) >= control.grid[-1]
+                        key = "ArrowLeft" if at_end else "ArrowRight"
                         handle.press(key)
                     else:
                         select = page.evaluate_handle(
@@ -210,6 +216,18 @@ def test_every_slider_and_menu_changes_the_figure_to_cagds_values(browser, serve
     assert moved >= 10  # Chapter 2 alone has more than ten controls
 
 
+def _drag_target(fig, index, xy_data):
+    """Where to drop dragged point ``index`` (data coordinates) and how to move: free points go
+    up or down; a handle goes along its track, a quarter of the way toward the farther end."""
+    handles = fig.drag.handles
+    if handles is None:
+        return None
+    track = handles.tracks[index]
+    k = int(np.argmin(((track - xy_data) ** 2).sum(axis=1)))
+    far = 0 if k > len(track) // 2 else len(track) - 1
+    return track[k + (far - k) // 4]
+
+
 def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server, site):
     dragged = 0
     for page_path, ids in _figure_pages(site):
@@ -219,31 +237,43 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                 fig = REGISTRY[fid]()
                 if fig.drag is None:
                     continue
-                n_points = len(fig.sources[fig.drag.points].data["x"])
+                # the reader drags the points, or the handles that set one of their columns
+                moving = fig.drag.points if fig.drag.handles is None else fig.drag.handles.source
+                n_points = len(fig.sources[moving].data["x"])
                 page.evaluate("n => cagdFindView(n).el.scrollIntoView({block: 'center'})", f"{fid}/drag-plot")
                 for index in range(n_points):
                     before = page.evaluate("p => cagdRead(p)", fid)
-                    xy = page.evaluate("""([fid, pts, i]) => {
+                    to_screen = """([fid, x, y]) => {
                         const v = cagdFindView(fid + '/drag-plot');
-                        const s = v.model.document.get_model_by_name(fid + '/' + pts);
                         const r = v.canvas_view.el.getBoundingClientRect();
-                        return [r.left + v.frame.x_scale.compute(s.data.x[i]),
-                                r.top + v.frame.y_scale.compute(s.data.y[i])]; }""",
-                                       [fid, fig.drag.points, index])
-                    direction = 1 if index % 2 else -1
+                        return [r.left + v.frame.x_scale.compute(x), r.top + v.frame.y_scale.compute(y)]; }"""
+                    here = [before["sources"][moving]["x"][index], before["sources"][moving]["y"][index]]
+                    xy = page.evaluate(to_screen, [fid, *here])
+                    target = _drag_target(fig, index, np.array(here))
+                    if target is None:
+                        direction = 1 if index % 2 else -1
+                        path = [(xy[0] + 4, xy[1] + direction * 20), (xy[0] + 8, xy[1] + direction * 45)]
+                    else:
+                        end = page.evaluate(to_screen, [fid, *map(float, target)])
+                        path = [((xy[0] + end[0]) / 2, (xy[1] + end[1]) / 2), tuple(end)]
                     page.mouse.move(*xy)
                     page.mouse.down()
-                    page.mouse.move(xy[0] + 4, xy[1] + direction * 20, steps=4)
-                    page.mouse.move(xy[0] + 8, xy[1] + direction * 45, steps=4)
+                    for point in path:
+                        page.mouse.move(*point, steps=4)
                     page.mouse.up()
                     page.wait_for_timeout(150)
                     after = page.evaluate("p => cagdRead(p)", fid)
-                    where = f"{page_path} {fid} after dragging point {index}"
+                    where = f"{page_path} {fid} after dragging point {index} of {moving}"
+                    moved_before, moved_after = before["sources"][moving], after["sources"][moving]
+                    assert (moved_after["x"][index], moved_after["y"][index]) != tuple(here), where
                     points_before = before["sources"][fig.drag.points]
                     points_after = after["sources"][fig.drag.points]
-                    assert points_after["y"][index] != points_before["y"][index], where
                     for column in fig.drag.pinned:
                         assert points_after[column] == points_before[column], f"{where}: {column} must stay put"
+                    if fig.drag.handles is not None:  # the handle sits on a stop of its track
+                        stops = fig.drag.handles.tracks[index]
+                        assert np.min(np.abs(stops - [moved_after["x"][index], moved_after["y"][index]])
+                                      .sum(axis=1)) < 1e-12, where
                     assert_same_sources(after["sources"], _expected(fig, after), where, rtol=1e-9, atol=1e-12)
                     dragged += 1
             assert not problems, "\n".join(problems)
