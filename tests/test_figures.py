@@ -244,3 +244,20 @@ def test_kelisky_rivlin_figure_limit_is_the_chord():  # C2.T2.7
     chord = f(0) + (f(1) - f(0)) * chapter2.T
     np.testing.assert_allclose(data["limit"]["y"], chord, atol=1e-14)
     np.testing.assert_allclose(data["iterate"]["y"], operator.bernstein_polynomial(f, 6, chapter2.T), atol=1e-14)
+
+
+@pytest.mark.parametrize("fid", [f for f in FIGURE_IDS if REGISTRY[f]().controls and REGISTRY[f]().drag is None])
+def test_packed_frames_hold_every_frame(fid):
+    """The page keeps equal-length numeric columns of all frames in one float32 array (row k =
+    frame k) and the rest in lists: reading row k back gives frame k's data, to float32."""
+    from cagd.plot.figure import _changing_columns, _pack_frames
+
+    fig = REGISTRY[fid]()
+    frames = fig.frames()
+    packed, listed = _pack_frames(_changing_columns(frames, list(fig.sources)))
+    assert all(a.dtype == np.float32 and a.size == len(frames) * n for _, _, a, n in packed)
+    for k in sorted({0, len(frames) // 2, len(frames) - 1}):
+        for name, column, stacked, n in packed:
+            np.testing.assert_allclose(stacked[k * n:(k + 1) * n], frames[k][name][column], rtol=1e-6, atol=1e-6)
+        for name, column, values in listed:
+            assert_same_columns({column: values[k]}, {column: frames[k][name][column]}, rtol=1e-6, atol=1e-6)

@@ -213,12 +213,21 @@ function frame_index(controls, grids) {
 """
 
 _FRAMES_JS = _FRAME_INDEX_JS + """
-// Select the precomputed frame for the current control values (no arithmetic).
+// Select the precomputed frame for the current control values (no arithmetic): a column of
+// equal-length numbers is one array holding every frame (row k = frame k), others a list.
 const get = (m, k) => (m instanceof Map ? m.get(k) : m[k]);
-const frame = frames[frame_index(controls, grids)];
-for (const [name, source] of (sources instanceof Map ? sources : Object.entries(sources))) {
-  const data = get(frame, name);  // only the columns that differ between frames
-  source.data = Object.assign({}, source.data, data instanceof Map ? Object.fromEntries(data) : data);
+const k = frame_index(controls, grids);
+const updates = new Map();
+const put = (name, column, values) => {
+  if (!updates.has(name)) updates.set(name, {});
+  updates.get(name)[column] = values;
+};
+for (const [name, column, stacked, length] of packed)  // a view of row k (float32, see _pack_frames)
+  put(name, column, new Float32Array(stacked.buffer, stacked.byteOffset + 4 * k * length, length));
+for (const [name, column, values] of listed) put(name, column, values[k]);
+for (const [name, data] of updates) {
+  const source = get(sources, name);
+  source.data = Object.assign({}, source.data, data);
 }
 """
 
@@ -480,9 +489,10 @@ class Figure:
                 w.js_on_change("value", CustomJS(args=dict(points=self.sources[self.drag.points], slider=w,
                                                            column=column, index=index), code=_BIND_JS))
         elif widgets:
-            frames = _changing_columns(self.frames(), list(self.sources))
+            packed, listed = _pack_frames(_changing_columns(self.frames(), list(self.sources)))
             callback = CustomJS(args=dict(controls=widgets, grids=[_widget_grid(c) for c in self.controls],
-                                          frames=frames, sources=dict(self.sources)), code=_FRAMES_JS)
+                                          packed=packed, listed=listed, sources=dict(self.sources)),
+                                code=_FRAMES_JS)
         for w in widgets:
             w.js_on_change("value", callback)
         return widgets + [w for _, w in bound]
@@ -577,6 +587,22 @@ def _changing_columns(frames: list[dict], names: list[str]) -> list[dict]:
     keep = {(s, c) for s in names for c in frames[0][s]
             if not all(_same(f[s][c], frames[0][s][c]) for f in frames[1:])}
     return [{s: {c: _compact(v) for c, v in f[s].items() if (s, c) in keep} for s in names} for f in frames]
+
+
+def _pack_frames(frames: list[dict]) -> tuple[list, list]:
+    """The frames by column: ``[source, column, stacked, length]`` when every frame holds
+    ``length`` numbers (one float32 array, frame k at ``[k * length, (k + 1) * length)``: one
+    array instead of one per frame keeps pages light), else ``[source, column, per-frame list]``."""
+    packed, listed = [], []
+    for name, columns in frames[0].items():
+        for column in columns:
+            values = [f[name][column] for f in frames]
+            if all(isinstance(v, np.ndarray) and v.ndim == 1 and v.dtype.kind == "f" for v in values) \
+                    and len({len(v) for v in values}) == 1:
+                packed.append([name, column, np.concatenate(values).astype(np.float32), len(values[0])])
+            else:
+                listed.append([name, column, values])
+    return packed, listed
 
 
 def _compact(values):
