@@ -429,6 +429,20 @@ _POINT_XY_JS = """
 }
 """
 
+def _settled_point_xy(page, plot: str, points: str, i: int, limit: float = 15.0):
+    """The screen position of point ``i`` once it stops moving: after a scroll JupyterLab may
+    still render cells and MathJax typeset formulas above the plot, shifting it."""
+    deadline = time.monotonic() + limit
+    last = page.evaluate(_POINT_XY_JS, [plot, points, i])
+    while time.monotonic() < deadline:
+        page.wait_for_timeout(300)
+        now = page.evaluate(_POINT_XY_JS, [plot, points, i])
+        if now is not None and now == last:
+            return now
+        last = now
+    raise AssertionError(f"point {i} of {points!r} in {plot!r} kept moving on the screen for {limit} s")
+
+
 # scroll the Bokeh plot of that name into the middle of the window
 _SCROLL_TO_PLOT_JS = """(plot) => { for (const doc of Bokeh.documents) {
     const m = doc.get_model_by_name(plot); if (!m) continue;
@@ -488,9 +502,7 @@ def test_live_drag_with_slider_in_jupyterlab():
         # (2) drag control point 1 with the mouse: Python recomputes P(t) at the current t
         plot = f"{DC_FIGURE}/drag-plot"
         page.evaluate(_SCROLL_TO_PLOT_JS, plot)
-        page.wait_for_timeout(300)  # let the scroll (and JupyterLab's windowing) settle
-        xy = page.evaluate(_POINT_XY_JS, [plot, DC_POINTS, 1])
-        assert xy is not None, f"no Bokeh view of {plot!r}"
+        xy = _settled_point_xy(page, plot, DC_POINTS, 1)
         page.mouse.move(*xy)
         page.mouse.down()
         page.mouse.move(xy[0] + 4, xy[1] + 20, steps=4)
@@ -567,16 +579,16 @@ def test_live_lambda0_stop_and_farin_drag_in_jupyterlab():
         # (2) drag Farin point 0 most of the way toward b_1
         plot = f"{FARIN_FIGURE}/drag-plot"
         page.evaluate(_SCROLL_TO_PLOT_JS, plot)
-        page.wait_for_timeout(300)
         before = page.evaluate(_SOURCE_JS, points_name)
-        xy = page.evaluate(_POINT_XY_JS, [plot, farin, 0])
+        xy = _settled_point_xy(page, plot, farin, 0)
         b1 = page.evaluate(_POINT_XY_JS, [plot, points_name, 1])
-        assert xy is not None and b1 is not None, f"no Bokeh view of {plot!r}"
+        # press and move off at once: BokehJS takes a pointer held still for a moment as a press,
+        # not as the start of a drag; then slide along the edge in small steps
         page.mouse.move(*xy)
         page.mouse.down()
-        for k in range(1, 7):  # along the edge, in small steps as a hand would
+        for k in range(1, 7):
             f = 0.1 * k
-            page.mouse.move(xy[0] + f * (b1[0] - xy[0]), xy[1] + f * (b1[1] - xy[1]), steps=3)
+            page.mouse.move(xy[0] + f * (b1[0] - xy[0]), xy[1] + f * (b1[1] - xy[1]), steps=1 if k == 1 else 3)
         page.mouse.up()
         wait("the weights follow the drag",
              "([name, w]) => Bokeh.documents.map(d => d.get_model_by_name(name)).filter(m => m)"
