@@ -86,4 +86,5 @@ def side_by_side(*plots):
 
     for p in plots:
         p.min_width = 280
+        p.frame_align = False  # stacked on a phone, a plot without a legend keeps its own height
     return row(*plots, sizing_mode="stretch_width", stylesheets=[":host { flex-wrap: wrap; gap: 8px; }"])
