@@ -190,9 +190,13 @@ def de_casteljau(coefficients, t) -> list[np.ndarray]:
 
     Level 0 is the coefficients themselves; level r holds ``n + 1 - r`` points
     ``b_i^(r) = (1 - t) b_i^(r-1) + t b_(i+1)^(r-1)``; the last level is ``[p(t)]``.
-    Each level has shape ``(n + 1 - r,) + shape(t) + shape of one coefficient``.
-    With Fraction coefficients and a Fraction ``t`` every level is exact.
-    Costs O(n^2); use :func:`evaluate` for values only.
+    Level r >= 1 has shape ``(n + 1 - r,) + shape(t) + shape of one coefficient``; level 0,
+    the coefficients unchanged, has a length-1 axis in place of each axis of ``t`` (it
+    broadcasts against them). With Fraction coefficients and a Fraction ``t`` every level is
+    exact. Costs O(n^2); use :func:`evaluate` for values only.
+
+    >>> [level.shape for level in de_casteljau([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]], [0.25, 0.5, 0.75])]
+    [(3, 1, 2), (2, 3, 2), (1, 3, 2)]
     """
     a = _validate.coefficients(coefficients, exact=True)
     if isinstance(t, Fraction):
