@@ -64,9 +64,9 @@ from bench_evaluate import (  # noqa: E402
     best_time,
     check_parameters,
     control_points,
-    machine_lines,
     ms,
     parameters,
+    print_header,
     timing_settings,
 )
 from cagd import curves  # noqa: E402
@@ -364,10 +364,7 @@ def main(argv=None):
     args = parse_args(argv)
     timing = timing_settings(args.quick, args.budget)
     wall = time.perf_counter()
-    print("Bézier curve operations, planar (d = 2): cagd vs bezier")
-    for line in machine_lines():
-        print(line)
-    print()
+    print_header("Bézier curve operations, planar (d = 2): cagd vs bezier")
     check = check_parameters(args.check, args.seed)
     results = []
     for degree in args.degrees:

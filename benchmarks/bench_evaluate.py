@@ -267,6 +267,14 @@ def format_table(results) -> list[str]:
     return out
 
 
+def print_header(title: str) -> None:
+    """The benchmark's title and the machine it runs on (shared with bench_curves.py)."""
+    print(title)
+    for line in machine_lines():
+        print(line)
+    print()
+
+
 def timing_settings(quick: bool, budget: float) -> dict:
     """How long each cell of a table is timed (shared with bench_curves.py)."""
     return {
@@ -304,10 +312,7 @@ def main(argv=None):
     args = parse_args(argv)
     timing = timing_settings(args.quick, args.budget)
     wall = time.perf_counter()
-    print("Bézier curve evaluation, planar (d = 2): cagd vs bezier")
-    for line in machine_lines():
-        print(line)
-    print()
+    print_header("Bézier curve evaluation, planar (d = 2): cagd vs bezier")
     check = check_parameters(args.check, args.seed)
     results = []
     for degree in args.degrees:
