@@ -354,6 +354,26 @@ def _figure_slider(page, remaining, figure: str, label: str):
     return slider
 
 
+def _step_right(page, wait, remaining, figure: str, label: str, shown, now: str):
+    """Press ArrowRight on the slider ``label`` of ``figure``, whose readout must show ``shown``
+    (a number, or a string for a selection slider) before and satisfy the JS test ``now`` after."""
+    slider = _figure_slider(page, remaining, figure, label)
+    readout = slider.locator(".widget-readout")
+    if isinstance(shown, str):
+        assert readout.text_content().strip() == shown
+    else:
+        assert float(readout.text_content()) == pytest.approx(shown)
+    handle = slider.locator(".noUi-handle")
+    handle.focus()
+    handle.press("ArrowRight")
+    wait(f"the {label} readout of {figure} moves one step", now, 10, arg=readout.element_handle())
+    return readout
+
+
+def _readout_near(value: float) -> str:
+    return "(el) => Math.abs(parseFloat(el.textContent) - %r) < 1e-9" % value
+
+
 # -- the tests -------------------------------------------------------------------------------
 
 @pytest.mark.browser
@@ -370,18 +390,8 @@ def test_live_slider_recomputes_in_jupyterlab():
         np.testing.assert_allclose(before[0]["y"], _expected_curve(EPS_INITIAL), rtol=0, atol=1e-12)
 
         # the ε slider of this figure: in the VBox whose caption names the figure
-        slider = _figure_slider(page, remaining, FIGURE, LABEL)
-        handle = slider.locator(".noUi-handle")
-        readout = slider.locator(".widget-readout")
-        assert float(readout.text_content()) == pytest.approx(EPS_INITIAL)
-
-        handle.focus()
-        handle.press("ArrowRight")
-
         eps = EPS_INITIAL + EPS_STEP
-        wait(f"the slider's readout shows {eps:g}",
-             "(el) => Math.abs(parseFloat(el.textContent) - %r) < 1e-9" % eps,
-             10, arg=readout.element_handle())
+        readout = _step_right(page, wait, remaining, FIGURE, LABEL, EPS_INITIAL, _readout_near(eps))
         # the observer ran compute() in the kernel and the new data reached BokehJS
         wait(f"the kernel's observer updates {SOURCE!r} in BokehJS",
              "([name, y0]) => { const d = window.Bokeh.documents"
@@ -483,16 +493,8 @@ def test_live_drag_with_slider_in_jupyterlab():
                                    curves.evaluate(chapter3.CUBIC, T_INITIAL), rtol=0, atol=1e-12)
 
         # (1) the t slider one step right: Python recomputes P(t) at t = 0.42
-        slider = _figure_slider(page, remaining, DC_FIGURE, "t")
-        handle = slider.locator(".noUi-handle")
-        readout = slider.locator(".widget-readout")
-        assert float(readout.text_content()) == pytest.approx(T_INITIAL)
-        handle.focus()
-        handle.press("ArrowRight")
         t = T_INITIAL + T_STEP
-        wait(f"the slider's readout shows {t:g}",
-             "(el) => Math.abs(parseFloat(el.textContent) - %r) < 1e-9" % t,
-             10, arg=readout.element_handle())
+        readout = _step_right(page, wait, remaining, DC_FIGURE, "t", T_INITIAL, _readout_near(t))
         wait(f"the kernel's observer updates {DC_POINT!r} after t moved", _MOVED_JS, 30,
              arg=[DC_POINT, [start[0]["x"][0], start[0]["y"][0]]], polling=100)
         moved = page.evaluate(_SOURCE_JS, DC_POINT)
@@ -561,14 +563,7 @@ def test_live_lambda0_stop_and_farin_drag_in_jupyterlab():
         assert len(start) == 1
         np.testing.assert_allclose(_xy(start[0]), bernstein.evaluate(
             circle.quarter_circle_cubic(circle.LAMBDA0), chapter4.T), rtol=0, atol=1e-12)
-        slider = _figure_slider(page, remaining, QC_FIGURE, "λ")
-        readout = slider.locator(".widget-readout")
-        assert readout.text_content().strip() == "0.5523"
-        handle = slider.locator(".noUi-handle")
-        handle.focus()
-        handle.press("ArrowRight")
-        wait("the λ readout shows the next stop", "(el) => el.textContent.trim() === '0.5667'", 10,
-             arg=readout.element_handle())
+        _step_right(page, wait, remaining, QC_FIGURE, "λ", "0.5523", "(el) => el.textContent.trim() === '0.5667'")
         wait(f"the kernel's observer updates {curve!r}", _MOVED_JS, 30,
              arg=[curve, [start[0]["x"][1], start[0]["y"][1]]], polling=100)
         page.wait_for_timeout(300)
