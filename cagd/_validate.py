@@ -2,7 +2,17 @@
 
 Each checker turns user input into a float array of a documented shape or raises a
 ``ValueError`` / ``TypeError`` that names the argument and says what was expected, so a
-student never meets a numpy traceback from deep inside an algorithm.
+student never meets a numpy traceback from deep inside an algorithm. There is one checker per
+concept (a number, a tolerance, a count, coefficients, control points, weights, a result size):
+modules call these at the edge of every public function and write no checks of their own.
+
+Rules that hold everywhere:
+
+* ``bool`` is not a number: ``True`` is refused wherever a number, a count or an array of
+  numbers is expected (it is almost always a slip, e.g. a flag passed in the wrong position);
+* a checked array never shares memory with the caller's input, so a result built from it
+  cannot alias the caller's data (:func:`finite_array` always copies);
+* tolerances are finite reals >= 0 (:func:`tolerance`).
 """
 
 from __future__ import annotations
@@ -20,6 +30,11 @@ __all__ = [
     "real_number",
     "nonnegative_int",
     "finite_array",
+    "tolerance",
+    "positive_weights",
+    "weights_are_positive",
+    "result_size",
+    "power_of_two_scale",
 ]
 
 
@@ -30,15 +45,18 @@ def finite_array(value, name: str, *, allow_object: bool = False) -> np.ndarray:
     except Exception as exc:  # ragged lists and the like
         raise ValueError(f"{name} must be an array of numbers ({exc})") from exc
     if arr.dtype == object and allow_object:
+        arr = arr.copy()  # a result never shares memory with an input
         for v in arr.flat:
             if not isinstance(v, numbers.Real) or isinstance(v, bool):
                 raise TypeError(f"{name} must contain real numbers, got {type(v).__name__}")
             if not isinstance(v, numbers.Rational) and not math.isfinite(v):
                 raise ValueError(f"{name} must be finite (it contains NaN or infinity)")
         return arr
-    if arr.dtype.kind not in "biuf":
+    if arr.dtype.kind == "b":
+        raise TypeError(f"{name} must contain real numbers, got booleans")
+    if arr.dtype.kind not in "iuf":
         raise TypeError(f"{name} must contain real numbers, got dtype {arr.dtype}")
-    arr = arr.astype(float)
+    arr = arr.astype(float)  # always a copy: a result never shares memory with an input
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite (it contains NaN or infinity)")
     return arr
@@ -138,3 +156,84 @@ def real_number(value, name: str, *, exact: bool = False):
     if not math.isfinite(value):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return value
+
+
+def tolerance(value, name: str = "tol") -> float:
+    """A tolerance: a finite real number >= 0, as a float.
+
+    ``None``, a negative number, NaN or infinity would silently change answers (a negative
+    tolerance makes every "is it zero?" test fail), so they are refused.
+    """
+    if value is None:
+        raise TypeError(f"{name} must be a real number >= 0 (a tolerance), got None")
+    value = float(real_number(value, name))
+    if value < 0:
+        raise ValueError(f"{name} must be >= 0 (a tolerance), got {value!r}")
+    return value
+
+
+def positive_weights(value, count: int | None = None, name: str = "weights") -> np.ndarray:
+    """``value`` as a 1-D float array of ``count`` strictly positive, finite weights.
+
+    ``count`` is the number of control points the weights belong to (n + 1); ``None`` skips
+    the length check (but at least one weight is still required).
+    """
+    w = finite_array(value, name, allow_object=True)
+    if w.dtype == object:
+        w = w.astype(float)
+    if w.ndim != 1:
+        raise ValueError(f"{name} must be a 1-D array (w_0, ..., w_n); got an array of shape {w.shape}")
+    if w.shape[0] == 0:
+        raise ValueError(f"{name} must hold at least one weight; got none")
+    if count is not None and w.shape[0] != count:
+        raise ValueError(
+            f"{name} must have one weight per control point: {count} control points, "
+            f"got {w.shape[0]} weights"
+        )
+    bad = np.flatnonzero(~(w > 0))
+    if bad.size:
+        listed = ", ".join(f"w_{i} = {float(w[i])!r}" for i in bad[:5]) + (", ..." if bad.size > 5 else "")
+        raise ValueError(f"{name} must be positive (every w_i > 0); got {listed}")
+    return w
+
+
+def weights_are_positive(value) -> bool:
+    """True iff ``value`` is a non-empty 1-D array of finite numbers, all strictly positive.
+
+    Never raises (whatever ``value`` is): it is the question to ask of weights produced by
+    extrapolation.
+    """
+    try:
+        w = np.asarray(value, dtype=float)
+        return bool(w.ndim == 1 and w.size > 0 and np.all(np.isfinite(w)) and np.all(w > 0))
+    except Exception:  # noqa: BLE001 - any junk is simply "not positive weights"
+        return False
+
+
+def result_size(count: int, name: str, *, limit: int = 50_000_000, what: str = "numbers") -> int:
+    """Refuse a result of more than ``limit`` ``what`` before it is allocated.
+
+    ``name`` is the argument that asked for it; the message gives the size and the cap, so
+    a user asking for 2**40 samples meets a ``ValueError`` and not a ``MemoryError``.
+    """
+    if count > limit:
+        raise ValueError(
+            f"{name} asks for a result of {count:.3g} {what}, above the limit of {limit:.3g}; "
+            "ask for fewer"
+        )
+    return int(count)
+
+
+def power_of_two_scale(arr: np.ndarray) -> float:
+    """A power of two s with max|arr / s| in [0.5, 1) (1.0 for an all-zero or exact array).
+
+    Scale-invariant questions (is a polygon convex? where are the inflections?) are asked
+    of ``arr / s``: dividing by a power of two is exact, and keeps products and squares of
+    coordinates near 1e+-200 from overflowing or underflowing.
+    """
+    if arr.dtype == object or arr.size == 0:
+        return 1.0
+    biggest = float(np.max(np.abs(arr)))
+    if biggest == 0.0 or not math.isfinite(biggest):
+        return 1.0
+    return math.ldexp(1.0, math.frexp(biggest)[1])

@@ -32,7 +32,7 @@ import math
 import numpy as np
 
 from . import _validate, bernstein
-from ._validate_weights import positive_weights, weights_are_positive
+from ._validate import positive_weights, weights_are_positive
 
 __all__ = [
     "RationalCurve",
