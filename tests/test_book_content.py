@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 
 from cagd.plot import REGISTRY
+from cagd.plot.figures import PAGES as FIGURE_MODULES
 
 ROOT = Path(__file__).resolve().parents[1]
 BOOK = ROOT / "book"
@@ -50,10 +51,18 @@ def test_both_sources_are_cited_and_in_the_bibliography():
     assert "{bibliography}" in PAGES["bibliography"]
 
 
-def test_every_registered_figure_is_shown_exactly_once():
-    shown = re.findall(r"show\(figures\.(\w+)\(\)\)", ALL_TEXT)
-    builders = {fid: builder.__name__ for fid, builder in REGISTRY.items()}
-    assert sorted(shown) == sorted(builders.values())
+def test_every_registered_figure_is_shown_exactly_once_on_the_page_its_module_is_named_after():
+    """A page's figures live in the module named after the page (book/bezier-curves.md ->
+    cagd.plot.figures.bezier_curves), and each registered figure is shown once, there."""
+    shown = []
+    for page, module in FIGURE_MODULES.items():
+        text = PAGES[page]
+        assert f"from cagd.plot.figures import {module.__name__.rsplit('.', 1)[1]} as figures" in text, page
+        shown += [(module.__name__, name) for name in re.findall(r"show\(figures\.(\w+)\(\)\)", text)]
+    others = [p for p in PAGES if p not in FIGURE_MODULES]
+    assert not any("show(figures." in PAGES[p] for p in others), "a page shows figures without a module of its own"
+    builders = [(builder.__module__, builder.__name__) for builder in REGISTRY.values()]
+    assert sorted(shown) == sorted(builders)
 
 
 def test_the_source_slips_are_fixed_with_a_footnote():

@@ -1,10 +1,23 @@
-"""Bokeh figures of the book, built on one small toolkit (:mod:`cagd.plot.figure`).
+"""The figure toolkit of the book and its figures.
 
-The figure builders of each chapter live in their own module (``chapter2`` ...); every
-builder is registered in :data:`REGISTRY` under its figure id so that tests can rebuild it.
+===================  =====================================================================
+``figure``           the description of a figure: Figure, the controls, LinearMap, Handles
+``static``           the static renderer (HTML book: frames, matrices, CustomJS)
+``live``             the live renderer (JupyterLab: ipywidgets, BokehModel)
+``callbacks``, ``js``  the browser code both renderers wire onto a figure (one .js per job)
+``fresh``            a fresh copy of a figure's Bokeh models for each rendering
+``page``             what a page calls: ``setup()`` and ``show()``
+``style``, ``parts``   the look of every figure, and the plot parts figures share
+``figures``          one module of figures per page of the book, named after the page
+===================  =====================================================================
+
+Importing :mod:`cagd.plot` registers every figure in :data:`REGISTRY` (id -> builder)
+without building any.
 """
 
-from .figure import REGISTRY, Choice, Figure, Handles, LinearMap, Slider, mode, setup, show
-from . import chapter2, chapter3, chapter4  # noqa: E402  (importing a chapter registers its figures)
+from .figure import REGISTRY, Choice, ColumnSlider, Figure, Handles, LinearMap, Slider, register
+from .page import mode, setup, show
+from . import figures  # noqa: E402  (importing the figure modules registers their figures)
 
-__all__ = ["REGISTRY", "Choice", "Figure", "Handles", "LinearMap", "Slider", "mode", "setup", "show", "chapter2", "chapter3", "chapter4"]
+__all__ = ["REGISTRY", "Choice", "ColumnSlider", "Figure", "Handles", "LinearMap", "Slider", "register",
+           "mode", "setup", "show", "figures"]

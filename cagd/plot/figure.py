@@ -1,26 +1,21 @@
-"""The figure toolkit: one definition per figure, two ways to render it.
+"""The description of a figure: what it computes, what it draws, and what the reader can move.
 
 A figure is
 
 * ``compute(**values) -> {source: {column: array}}`` — a function that calls :mod:`cagd`
   and returns everything the plots draw, for one value of each control;
-* named Bokeh ``ColumnDataSource``s filled from ``compute`` and the plots that draw them;
+* named Bokeh ``ColumnDataSource``s filled from ``compute`` and the plots that draw them
+  (``Figure.layout``);
 * its controls: :class:`Slider` (a uniform grid of numbers, plus special stops if needed),
-  :class:`Choice` (a few labelled options), or one draggable set of points
-  (:meth:`Figure.draggable`), possibly moved through :class:`Handles` that slide along tracks.
+  :class:`Choice` (a few labelled options), :class:`ColumnSlider` (sets one entry of the
+  dragged points, a weight say), and one draggable set of points (:meth:`Figure.draggable`),
+  possibly moved through :class:`Handles` that slide along tracks.
 
-**Static** mode (the HTML book, no kernel): ``compute`` is run in Python for every
-combination of control values and the results ("frames") are embedded in the page; a small
-``CustomJS`` only *selects* the frame of the current values. For dragging, the figure's data
-are linear in the dragged coordinates; ``cagd`` supplies the matrices and the browser
-multiplies them by the dragged values. Handles (Farin points) snap to the nearest of their
-cagd-computed stops and multiply the stops' factors into a column of the points. All the
-JavaScript is generic and lives in this file, and the browser tests compare its results with
-``compute``.
-
-**Live** mode (JupyterLab): ipywidgets replace the Bokeh controls and their observers call
-``compute`` in Python, so any value (not only the grid) can be chosen; the Bokeh layout is
-shown through ``jupyter_bokeh.BokehModel``. Dragging uses the same matrices as the static page.
+This module only *describes*; it imports neither renderer. :mod:`cagd.plot.static` renders a
+figure for the HTML book (frames, matrices, the JavaScript of :mod:`cagd.plot.js`) and
+:mod:`cagd.plot.live` for JupyterLab (ipywidgets calling ``compute``). Rendering never changes
+a figure: each rendering works on a fresh copy of its Bokeh models
+(:mod:`cagd.plot.fresh`), so a figure renders any number of times, in either mode.
 
 Model names carry the figure's ID so the tests can find every control and source on a page:
 ``"<figure id>/<source>"``, ``"<figure id>/control/<name>"``.
@@ -31,25 +26,41 @@ from __future__ import annotations
 import html
 import itertools
 import math
-import os
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
-from bokeh.layouts import column, row
-from bokeh.models import ColumnDataSource, CustomJS, CustomJSTickFormatter, Div, PointDrawTool, Select
-from bokeh.models import Slider as BokehSlider
+from bokeh.layouts import column
+from bokeh.models import ColumnDataSource, CustomJS, Div, PointDrawTool
 
-__all__ = ["Slider", "Choice", "LinearMap", "Handles", "Figure", "show", "setup", "mode", "REGISTRY", "register"]
+from .js import code
+
+__all__ = ["Slider", "ColumnSlider", "Choice", "LinearMap", "Handles", "Drag", "Figure", "REGISTRY", "register",
+           "stop_label", "same_values", "same_data"]
 
 #: figure id -> builder (a function with defaults for every argument); filled by @register.
 REGISTRY: dict[str, Callable[[], "Figure"]] = {}
 
 
-def register(builder):
-    """Record a figure builder under the id of the figure it builds."""
-    REGISTRY[builder().id] = builder
-    return builder
+def register(figure_id: str):
+    """Record a figure builder under the id of the figure it builds (tests check they agree).
+
+    The id is given here, so that importing a module of figures builds none of them.
+    """
+    def record(builder):
+        if figure_id in REGISTRY:
+            raise ValueError(f"two figures are registered as {figure_id!r}")
+        REGISTRY[figure_id] = builder
+        return builder
+    return record
+
+
+WIDGET_WIDTH = 420  # px: a slider long enough to aim at a stop, short enough for a phone
+
+
+def stop_label(value: float) -> str:
+    """How a slider stop is shown (4 significant digits); js/stop_label.js writes the same."""
+    return f"{float(f'{value:.4g}'):g}"
 
 
 @dataclass
@@ -66,9 +77,6 @@ class Slider:
     end: float
     step: float
     value: float
-    #: ``(column, index)``: the slider sets one entry of the dragged points' source (a weight
-    #: w_i, say) instead of selecting frames; see :meth:`Figure.draggable`.
-    bind: tuple | None = None
     extra: tuple = ()
 
     def __post_init__(self):
@@ -80,8 +88,6 @@ class Slider:
         self.extra = tuple(float(v) for v in self.extra)
         if not all(self.start < v < self.end for v in self.extra):
             raise ValueError(f"slider {self.name!r}: extra stops must lie strictly between start and end")
-        if self.extra and self.bind is not None:
-            raise ValueError(f"slider {self.name!r}: a slider bound to a column takes no extra stops")
         self.value = self.nearest(self.value)
 
     @property
@@ -109,6 +115,46 @@ class Slider:
         """The grid value closest to ``value`` (what the static page shows for it)."""
         return min(self.grid, key=lambda g: abs(g - value))
 
+    def bokeh_widget(self, name: str):
+        """The page's slider (static mode): over the stops' indices when there are extra stops."""
+        from bokeh.models import CustomJSTickFormatter, Slider as BokehSlider
+
+        common = dict(title=self.label, name=name, sizing_mode="stretch_width", max_width=WIDGET_WIDTH)
+        if self.extra:
+            return BokehSlider(start=0, end=len(self.grid) - 1, step=1, value=self.grid.index(self.value),
+                               format=CustomJSTickFormatter(args=dict(values=self.grid), code=code("stop_label")),
+                               **common)
+        return BokehSlider(start=self.start, end=self.end, step=self.step, value=self.value, **common)
+
+    def ipywidget(self):
+        """The notebook's slider (live mode): any value of the range, or a selection of the stops."""
+        import ipywidgets as widgets
+
+        layout = widgets.Layout(width=f"min(100%, {WIDGET_WIDTH}px)")
+        if self.extra:
+            return widgets.SelectionSlider(options=[(stop_label(v), v) for v in self.grid], value=self.value,
+                                           description=self.label, continuous_update=True, layout=layout)
+        cls = widgets.IntSlider if self.integer else widgets.FloatSlider
+        return cls(value=self.value, min=self.start, max=self.end, step=self.step, description=self.label,
+                   continuous_update=True, layout=layout)
+
+
+@dataclass
+class ColumnSlider(Slider):
+    """A slider that sets entry ``index`` of column ``column`` of the dragged points (a weight
+    w_i, say) instead of choosing frames; the figure must have :meth:`Figure.draggable` points,
+    and ``compute`` receives the column through the drag's ``parameters``."""
+
+    column: str = ""
+    index: int = -1
+
+    def __post_init__(self):
+        if self.extra:
+            raise ValueError(f"slider {self.name!r}: a slider that sets a column takes no extra stops")
+        if not self.column or self.index < 0:
+            raise ValueError(f"slider {self.name!r} needs the column and the index of the entry it sets")
+        super().__post_init__()
+
 
 @dataclass
 class Choice:
@@ -131,19 +177,34 @@ class Choice:
     def grid(self) -> list:
         return list(self.options)
 
+    widget_grid = grid
+
+    def from_widget(self, value):
+        return value
+
     def nearest(self, value):
         return value
+
+    def bokeh_widget(self, name: str):
+        from bokeh.models import Select
+
+        return Select(title=self.label, options=self.options, value=self.value, name=name, max_width=WIDGET_WIDTH)
+
+    def ipywidget(self):
+        import ipywidgets as widgets
+
+        return widgets.Dropdown(options=self.options, value=self.value, description=self.label)
 
 
 @dataclass
 class LinearMap:
     """How one plotted column follows the dragged points, computed by the browser.
 
-    ``target[column] = matrix @ points[input]``, or with ``weights`` the rational form
+    ``target[column] = matrix @ points[input] + offset``, or with ``weights`` the rational form
     ``(matrix @ (w * points[input])) / (matrix @ w)``, ``w = points[weights]`` (a rational
     curve is linear in homogeneous coordinates: one division). ``matrix`` is an array from
-    ``cagd``, or a function of the figure's (non-bound) control values returning one, when the
-    map depends on a slider (the de Casteljau levels at t, say).
+    ``cagd``, or a function of the figure's frame-control values returning one, when the map
+    depends on a slider (the de Casteljau levels at t, say).
     """
 
     target: str
@@ -152,6 +213,10 @@ class LinearMap:
     input: str = "y"
     weights: str | None = None
     offset: object = None  # a constant vector added (polynomial maps only)
+
+    def __post_init__(self):
+        if self.offset is not None and self.weights is not None:
+            raise ValueError(f"map of {self.target!r}.{self.column}: a rational LinearMap takes no offset")
 
 
 @dataclass
@@ -165,7 +230,7 @@ class Handles:
     :meth:`Figure.draggable` follow as after any drag. With the Farin points of a rational curve
     as handles and the weight ratios ``w_(i+1) / w_i`` of each stop as factors, this is how
     dragging a Farin point sets the weights (S3.2). ``compute`` must put the handles where the
-    resulting column says (the browser tests check that it does).
+    resulting column says (the tests check that it does).
     """
 
     source: str
@@ -182,146 +247,14 @@ class Handles:
 
 
 @dataclass
-class _Drag:
+class Drag:
+    """The draggable points of a figure (see :meth:`Figure.draggable`)."""
+
     points: str  # the source of the dragged points
     parameters: dict  # compute keyword -> columns of the points source, e.g. {"a": ("y",)}
     pinned: dict  # columns that stay put, e.g. {"x": i/n}
     maps: list  # LinearMap
     handles: Handles | None = None  # when the reader drags these instead of the points
-
-
-_FRAME_INDEX_JS = """
-// The row-major index of the current control values in the grid of frames.
-function frame_index(controls, grids) {
-  let index = 0;
-  for (let c = 0; c < controls.length; c++) {
-    const w = controls[c], grid = grids[c];
-    let k = 0;
-    if (w.options !== undefined) {
-      k = grid.indexOf(w.value);
-    } else {
-      let best = Infinity;
-      for (let j = 0; j < grid.length; j++) {
-        const d = Math.abs(grid[j] - w.value);
-        if (d < best) { best = d; k = j; }
-      }
-    }
-    index = index * grid.length + k;
-  }
-  return index;
-}
-"""
-
-_FRAMES_JS = _FRAME_INDEX_JS + """
-// Select the precomputed frame for the current control values (no arithmetic): a column of
-// equal-length numbers is one array holding every frame (row k = frame k), others a list.
-const get = (m, k) => (m instanceof Map ? m.get(k) : m[k]);
-const k = frame_index(controls, grids);
-const updates = new Map();
-const put = (name, column, values) => {
-  if (!updates.has(name)) updates.set(name, {});
-  updates.get(name)[column] = values;
-};
-for (const [name, column, stacked, length] of packed)  // a view of row k (float32, see _pack_frames)
-  put(name, column, new Float32Array(stacked.buffer, stacked.byteOffset + 4 * k * length, length));
-for (const [name, column, values] of listed) put(name, column, values[k]);
-for (const [name, data] of updates) {
-  const source = get(sources, name);
-  source.data = Object.assign({}, source.data, data);
-}
-"""
-
-_DRAG_JS = _FRAME_INDEX_JS + """
-// After a drag (or a control): keep pinned columns fixed, then for every map
-// target[column] = M v, or (M (w v)) / (M w) with weights, M = the matrix of the current frame.
-const data = points.data;
-let moved = false;
-for (const [col, fixed] of (pinned instanceof Map ? pinned : Object.entries(pinned))) {
-  const current = data[col];
-  for (let i = 0; i < fixed.length; i++) {
-    if (current[i] !== fixed[i]) { current[i] = fixed[i]; moved = true; }
-  }
-}
-const k = frame_index(controls, grids);
-const updates = new Map();
-for (const [target, column, set, input, weights] of maps) {
-  const matrices = matrix_sets[set];
-  const [matrix, rows, cols, offset] = matrices[matrices.length > 1 ? k : 0];
-  const v = data[input], w = weights === null ? null : data[weights];
-  const out = new Float64Array(rows);
-  for (let r = 0; r < rows; r++) {
-    let num = 0, den = 0;
-    for (let c = 0; c < cols; c++) {
-      const m = matrix[r * cols + c];
-      if (w === null) { num += m * v[c]; } else { num += m * w[c] * v[c]; den += m * w[c]; }
-    }
-    out[r] = w === null ? num + offset[r] : num / den;
-  }
-  if (!updates.has(target)) updates.set(target, Object.assign({}, target.data));
-  updates.get(target)[column] = out;
-}
-for (const [target, newdata] of updates) target.data = newdata;
-if (moved) points.change.emit();
-"""
-
-_BIND_JS = """
-// A slider that sets one entry of the dragged points (e.g. a weight); the drag callback follows.
-const values = Array.from(points.data[column]);
-values[index] = slider.value;
-points.data = Object.assign({}, points.data, {[column]: values});
-"""
-
-
-_HANDLES_JS = """
-// A handle moved: put every handle on the nearest stop of its track (a selection), then set the
-// points' column to the running product of the factors of those stops (a multiplication).
-const hx = handles.data.x, hy = handles.data.y;
-const x = [], y = [], product = [1];
-let snapped = false;
-for (let i = 0; i < hx.length; i++) {
-  const tx = tracks_x[i], ty = tracks_y[i];
-  let best = Infinity, k = 0;
-  for (let j = 0; j < tx.length; j++) {
-    const d = (tx[j] - hx[i]) ** 2 + (ty[j] - hy[i]) ** 2;
-    if (d < best) { best = d; k = j; }
-  }
-  x.push(tx[k]); y.push(ty[k]);
-  snapped = snapped || tx[k] !== hx[i] || ty[k] !== hy[i];
-  product.push(product[i] * factors[i][k]);
-}
-if (snapped) handles.data = Object.assign({}, handles.data, {x, y});
-const old = points.data[column];
-if (product.some((v, i) => v !== old[i])) points.data = Object.assign({}, points.data, {[column]: product});
-"""
-
-
-_STOP_LABEL_JS = """
-// the value of the stop at this index, as _stop_label() writes it in Python
-const v = values[Math.round(tick)];
-return Number(v.toPrecision(4)).toString();
-"""
-
-
-def _stop_label(value: float) -> str:
-    return f"{float(f'{value:.4g}'):g}"
-
-
-def _widget_grid(control) -> list:
-    return control.widget_grid if isinstance(control, Slider) else control.grid
-
-
-_READOUT_JS = """
-const text = String(source.data.text[0]);
-div.text = text.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;');
-"""
-
-
-def mode() -> str:
-    """``'static'`` when building the HTML book (``CAGD_FIGURES=static``), else ``'live'``."""
-    value = os.environ.get("CAGD_FIGURES", "live")
-    if value not in ("static", "live"):
-        raise ValueError(f"CAGD_FIGURES must be 'static' or 'live', got {value!r}")
-    return value
 
 
 class Figure:
@@ -337,14 +270,24 @@ class Figure:
         self.alt = alt
         self.sources: dict[str, ColumnDataSource] = {}
         self.layout = None
-        self.drag: _Drag | None = None
+        self.drag: Drag | None = None
         self._initial = compute(**self.initial_values())
 
-    # -- building -------------------------------------------------------------------------
+    # -- the controls -------------------------------------------------------------------------
     @property
     def frame_controls(self) -> list:
-        """The controls that select frames (or matrices): all but the sliders bound to points."""
-        return [c for c in self.controls if getattr(c, "bind", None) is None]
+        """The controls that select frames (or matrices): all but the column sliders."""
+        return [c for c in self.controls if not isinstance(c, ColumnSlider)]
+
+    @property
+    def column_sliders(self) -> list:
+        return [c for c in self.controls if isinstance(c, ColumnSlider)]
+
+    def frame_values(self) -> list[dict]:
+        """Every combination of frame-control values, in row-major order (as js/frame_index.js)."""
+        controls = self.frame_controls
+        return [dict(zip([c.name for c in controls], combo))
+                for combo in itertools.product(*[c.grid for c in controls])]
 
     def initial_values(self) -> dict:
         values = {c.name: c.value for c in self.frame_controls}
@@ -360,6 +303,11 @@ class Figure:
             out[keyword] = arrays[0] if len(arrays) == 1 else np.column_stack(arrays)
         return out
 
+    def frames(self) -> list[dict]:
+        """``compute`` at every combination of frame-control values, in row-major order."""
+        return [self.compute(**values) for values in self.frame_values()]
+
+    # -- building ------------------------------------------------------------------------------
     def source(self, name: str) -> ColumnDataSource:
         """The named source, created from ``compute`` at the initial control values."""
         if name not in self.sources:
@@ -374,18 +322,18 @@ class Figure:
         ``parameters`` maps ``compute`` keywords to columns of ``points``: ``{"a": "y"}`` (a
         coefficient per point, moved vertically), ``{"points": ("x", "y")}`` (free control
         points, given to compute as an (n+1, 2) array), ``{"weights": "w"}`` (a column set by a
-        :class:`Slider` with ``bind=("w", i)``). ``maps`` (:class:`LinearMap`) say how the other
-        sources follow, computed by the browser from matrices that ``cagd`` supplies; compute
-        with the dragged values must give the same numbers (the tests check it). Columns in
-        ``pinned`` snap back after a drag. The figure's other controls may only choose the
-        matrices of the maps (``LinearMap.matrix`` as a function of them). With ``handles``
-        (:class:`Handles`) the reader drags those instead, and they set a column of the points.
+        :class:`ColumnSlider`). ``maps`` (:class:`LinearMap`) say how the other sources follow,
+        computed by the browser from matrices that ``cagd`` supplies; compute with the dragged
+        values must give the same numbers (the tests check it). Columns in ``pinned`` snap back
+        after a drag. The figure's frame controls may only choose the matrices of the maps
+        (``LinearMap.matrix`` as a function of them). With ``handles`` (:class:`Handles`) the
+        reader drags those instead, and they set a column of the points.
         """
         src = self.source(points)
         plot.name = f"{self.id}/drag-plot"  # lets the browser tests find where to drag
         params = {k: (v,) if isinstance(v, str) else tuple(v) for k, v in parameters.items()}
-        self.drag = _Drag(points, params, {c: np.asarray(src.data[c], dtype=float) for c in pinned},
-                          list(maps), handles)
+        self.drag = Drag(points, params, {c: np.asarray(src.data[c], dtype=float) for c in pinned},
+                         list(maps), handles)
         for m in self.drag.maps:
             self.source(m.target)  # create it, or fail early with a clear message
         dragged = src
@@ -401,44 +349,6 @@ class Figure:
         plot.toolbar.active_tap = tool
         plot.toolbar.active_drag = tool
 
-    def map_matrices(self, m: LinearMap) -> list[np.ndarray]:
-        """The matrices of one map, one per frame of the (non-bound) controls, row-major."""
-        if not callable(m.matrix):
-            return [np.asarray(m.matrix, dtype=float)]
-        names = [c.name for c in self.frame_controls]
-        return [np.asarray(m.matrix(**dict(zip(names, combo))), dtype=float)
-                for combo in itertools.product(*[c.grid for c in self.frame_controls])]
-
-    @staticmethod
-    def map_offset(m: LinearMap, matrix: np.ndarray) -> np.ndarray:
-        if m.offset is None:
-            return np.zeros(matrix.shape[0])
-        if m.weights is not None:
-            raise ValueError("a rational LinearMap takes no offset")
-        return np.broadcast_to(np.asarray(m.offset, dtype=float), (matrix.shape[0],)).copy()
-
-    def _drag_callback(self, widgets) -> CustomJS:
-        # the x and y maps of a curve share their matrices: send each set once (page weight)
-        matrix_sets, index_of, maps = [], {}, []
-        for m in self.drag.maps:
-            key = (id(m.matrix), None if m.offset is None else id(m.offset))
-            if key not in index_of:
-                index_of[key] = len(matrix_sets)
-                matrix_sets.append([[a.ravel(), a.shape[0], a.shape[1], self.map_offset(m, a)]
-                                    for a in self.map_matrices(m)])
-            maps.append([self.sources[m.target], m.column, index_of[key], m.input, m.weights])
-        return CustomJS(args=dict(points=self.sources[self.drag.points], pinned=self.drag.pinned,
-                                  maps=maps, matrix_sets=matrix_sets, controls=widgets,
-                                  grids=[_widget_grid(c) for c in self.frame_controls]),
-                        code=_DRAG_JS)
-
-    def _handles_callback(self) -> CustomJS:
-        h = self.drag.handles
-        return CustomJS(args=dict(handles=self.sources[h.source], points=self.sources[self.drag.points],
-                                  column=h.column, tracks_x=list(h.tracks[:, :, 0]),
-                                  tracks_y=list(h.tracks[:, :, 1]), factors=list(h.factors)),
-                        code=_HANDLES_JS)
-
     def with_readout(self, source: str, layout):
         """``layout`` under a line of text that shows ``source``'s ``text`` column.
 
@@ -449,207 +359,51 @@ class Figure:
         div = Div(text=html.escape(src.data["text"][0], quote=False), name=f"{self.id}/readout/{source}",
                   styles={"font-size": "0.95em", "font-variant-numeric": "tabular-nums"},
                   tags=[src])  # keeps the source in the document even where no glyph draws it
-        src.js_on_change("data", CustomJS(args=dict(div=div, source=src), code=_READOUT_JS))
+        src.js_on_change("data", CustomJS(args=dict(div=div, source=src), code=code("readout")))
         return column(div, layout, sizing_mode="stretch_width")
 
-    # -- rendering ------------------------------------------------------------------------
-    def frames(self) -> list[dict]:
-        """``compute`` at every combination of control values, in row-major order."""
-        controls = self.frame_controls
-        return [self.compute(**dict(zip([c.name for c in controls], combo)))
-                for combo in itertools.product(*[c.grid for c in controls])]
+    # -- what both renderers send to the browser -------------------------------------------------
+    def map_matrices(self, m: LinearMap, values: dict | None = None) -> list[np.ndarray]:
+        """The matrices of one map: one per frame of the frame controls (row-major), or the one
+        for ``values`` (live mode, where a control may take any value)."""
+        if not callable(m.matrix):
+            return [np.asarray(m.matrix, dtype=float)]
+        if values is not None:
+            return [np.asarray(m.matrix(**values), dtype=float)]
+        return [np.asarray(m.matrix(**v), dtype=float) for v in self.frame_values()]
 
-    def _bokeh_controls(self):
-        widgets, bound = [], []
-        for c in self.controls:
-            name = f"{self.id}/control/{c.name}"
-            if isinstance(c, Slider) and c.extra:  # moves over the stops' indices, shows their values
-                widgets.append(BokehSlider(title=c.label, start=0, end=len(c.grid) - 1, step=1,
-                                           value=c.grid.index(c.value), name=name, sizing_mode="stretch_width",
-                                           max_width=420, format=CustomJSTickFormatter(
-                                               args=dict(values=c.grid), code=_STOP_LABEL_JS)))
-            elif isinstance(c, Slider):
-                widgets.append(BokehSlider(title=c.label, start=c.start, end=c.end, step=c.step,
-                                           value=c.value, name=name, sizing_mode="stretch_width",
-                                           max_width=420))
-            else:
-                widgets.append(Select(title=c.label, options=c.options, value=c.value, name=name,
-                                      max_width=420))
-            if getattr(c, "bind", None) is not None:
-                bound.append((c, widgets.pop()))
-        if bound and self.drag is None:
-            raise ValueError(f"figure {self.id!r}: a slider bound to a column needs draggable() points")
-        if self.drag is not None:
-            callback = self._drag_callback(widgets)
-            self.sources[self.drag.points].js_on_change("data", callback)
-            if self.drag.handles is not None:
-                self.sources[self.drag.handles.source].js_on_change("data", self._handles_callback())
-            for c, w in bound:
-                column, index = c.bind
-                w.js_on_change("value", CustomJS(args=dict(points=self.sources[self.drag.points], slider=w,
-                                                           column=column, index=index), code=_BIND_JS))
-        elif widgets:
-            packed, listed = _pack_frames(_changing_columns(self.frames(), list(self.sources)))
-            callback = CustomJS(args=dict(controls=widgets, grids=[_widget_grid(c) for c in self.controls],
-                                          packed=packed, listed=listed, sources=dict(self.sources)),
-                                code=_FRAMES_JS)
-        for w in widgets:
-            w.js_on_change("value", callback)
-        return widgets + [w for _, w in bound]
+    @staticmethod
+    def map_offset(m: LinearMap, matrix: np.ndarray) -> np.ndarray:
+        if m.offset is None:
+            return np.zeros(matrix.shape[0])
+        return np.broadcast_to(np.asarray(m.offset, dtype=float), (matrix.shape[0],)).copy()
 
-    def static_html(self) -> str:
-        """The figure as HTML for the book: BokehJS is loaded once per page by the book."""
-        from bokeh.embed import components
+    def matrix_sets(self, values: dict | None = None) -> tuple[list, list[int]]:
+        """The drag maps' matrices as the browser reads them, and for each map its set.
 
-        widgets = self._bokeh_controls()
-        controls = row(*widgets, sizing_mode="stretch_width",
-                       stylesheets=[":host { flex-wrap: wrap; column-gap: 24px; }"])
-        body = column(*([controls] if widgets else []), self.layout, sizing_mode="stretch_width")
-        script, div = components(body)
-        return _wrap(self, div + script)
-
-    def live(self):
-        """The figure for JupyterLab: ipywidgets controls calling ``compute`` in Python."""
-        import ipywidgets as widgets
-        from jupyter_bokeh import BokehModel
-
-        # dragging stays with BokehJS and the cagd matrices of draggable(); after a control moves,
-        # Python recomputes every source with compute (bound sliders first set their point)
-        if self.drag is not None and self.drag.handles is not None:  # selections and products only
-            self.sources[self.drag.handles.source].js_on_change("data", self._handles_callback())
-        if self.drag is not None and not self.frame_controls:
-            self.sources[self.drag.points].js_on_change("data", self._drag_callback([]))
-        elif self.drag is not None:  # the matrices depend on a control only Python knows here
-            self.sources[self.drag.points].on_change("data", lambda attr, old, new: redraw())
-        controls = []
-        for c in self.controls:
-            if isinstance(c, Slider) and c.extra:
-                w = widgets.SelectionSlider(options=[(_stop_label(v), v) for v in c.grid], value=c.value,
-                                            description=c.label, continuous_update=True,
-                                            layout=widgets.Layout(width="min(100%, 420px)"))
-            elif isinstance(c, Slider):
-                cls = widgets.IntSlider if c.integer else widgets.FloatSlider
-                w = cls(value=c.value, min=c.start, max=c.end, step=c.step, description=c.label,
-                        continuous_update=True, layout=widgets.Layout(width="min(100%, 420px)"))
-            else:
-                w = widgets.Dropdown(options=c.options, value=c.value, description=c.label)
-            controls.append(w)
-
-        errors = widgets.Output()  # an exception in compute is shown under the figure
-
-        def redraw(_change=None):
-            with errors:
-                errors.clear_output()
-                for c, w in zip(self.controls, controls):
-                    if getattr(c, "bind", None) is not None:
-                        column, index = c.bind
-                        points = self.sources[self.drag.points]
-                        if points.data[column][index] != w.value:
-                            values = list(points.data[column])
-                            values[index] = w.value
-                            points.data = dict(points.data, **{column: values})
-                if self.drag is not None:  # snap pinned columns back, as the static page does
-                    points = self.sources[self.drag.points]
-                    for column, fixed in self.drag.pinned.items():
-                        if not np.array_equal(np.asarray(points.data[column], float), fixed):
-                            points.data = dict(points.data, **{column: fixed})
-                values = self.initial_values()  # includes the dragged coordinates, if any
-                values.update({c.name: w.value for c, w in zip(self.controls, controls)
-                               if getattr(c, "bind", None) is None})
-                data = self.compute(**values)
-                for name, src in self.sources.items():
-                    if not _same_data(src.data, data[name]):  # send only what changed
-                        src.data = dict(data[name])
-
-        for w in controls:
-            w.observe(redraw, names="value")
-        caption = widgets.HTML(f"<p><b>{html.escape(self.id)}</b> {html.escape(self.caption)}</p>")
-        box = widgets.VBox(controls + [BokehModel(self.layout), errors, caption])
-        box.cagd_controls = dict(zip([c.name for c in self.controls], controls))
-        box.cagd_figure = self
-        return box
+        The x and y maps of a curve share their matrix: each distinct (matrix, offset) is one
+        set, sent once (page weight). A set is ``[[flat matrix, rows, cols, offset], ...]`` with
+        one entry per frame, or the single entry for ``values``.
+        """
+        sets, index_of, which = [], {}, []
+        for m in self.drag.maps:
+            key = (id(m.matrix), None if m.offset is None else id(m.offset))
+            if key not in index_of:
+                index_of[key] = len(sets)
+                sets.append([[a.ravel(), a.shape[0], a.shape[1], self.map_offset(m, a)]
+                             for a in self.map_matrices(m, values)])
+            which.append(index_of[key])
+        return sets, which
 
 
-def _same(a, b) -> bool:
+def same_values(a, b) -> bool:
+    """True when two columns hold the same values (lists element by element)."""
     if isinstance(a, list) or isinstance(b, list):
-        return len(a) == len(b) and all(_same(x, y) for x, y in zip(a, b))
+        return len(a) == len(b) and all(same_values(x, y) for x, y in zip(a, b))
     a, b = np.asarray(a), np.asarray(b)
     return a.shape == b.shape and bool(np.all(a == b))
 
 
-def _same_data(old, new) -> bool:
-    return set(old) == set(new) and all(_same(old[c], new[c]) for c in new)
-
-
-def _changing_columns(frames: list[dict], names: list[str]) -> list[dict]:
-    """Frames reduced to the columns that change from frame to frame (the rest stays in the
-    sources), in float32: the page only draws them, so this keeps pages light."""
-    keep = {(s, c) for s in names for c in frames[0][s]
-            if not all(_same(f[s][c], frames[0][s][c]) for f in frames[1:])}
-    return [{s: {c: _compact(v) for c, v in f[s].items() if (s, c) in keep} for s in names} for f in frames]
-
-
-def _pack_frames(frames: list[dict]) -> tuple[list, list]:
-    """The frames by column: ``[source, column, stacked, length]`` when every frame holds
-    ``length`` numbers (one float32 array, frame k at ``[k * length, (k + 1) * length)``: one
-    array instead of one per frame keeps pages light), else ``[source, column, per-frame list]``."""
-    packed, listed = [], []
-    for name, columns in frames[0].items():
-        for column in columns:
-            values = [f[name][column] for f in frames]
-            if all(isinstance(v, np.ndarray) and v.ndim == 1 and v.dtype.kind == "f" for v in values) \
-                    and len({len(v) for v in values}) == 1:
-                packed.append([name, column, np.concatenate(values).astype(np.float32), len(values[0])])
-            else:
-                listed.append([name, column, values])
-    return packed, listed
-
-
-def _compact(values):
-    """Frames are drawn, not computed with: float32 halves the page weight."""
-    if isinstance(values, np.ndarray) and values.dtype.kind == "f":
-        return values.astype(np.float32)
-    if isinstance(values, list) and values and isinstance(values[0], np.ndarray):
-        return [_compact(v) for v in values]
-    return values
-
-
-def _wrap(fig: Figure, inner: str) -> str:
-    alt_id = "alt-" + fig.id.replace(".", "-").replace("/", "-")
-    return (
-        f'<figure class="cagd-figure" id="fig-{html.escape(fig.id)}" aria-describedby="{alt_id}">'
-        f"{inner}"
-        f'<p class="cagd-alt" id="{alt_id}">{html.escape(fig.alt)}</p>'
-        f'<figcaption><span class="cagd-figure-id">{html.escape(fig.id)}</span> '
-        f"{html.escape(fig.caption)}</figcaption></figure>"
-    )
-
-
-_setup_done = False
-
-
-def setup():
-    """Prepare the page: in live mode load BokehJS from the local bokeh package (offline).
-
-    Call it in the first cell: it loads BokehJS every time it runs, so the figures also come
-    back after the browser tab is reloaded while the kernel keeps running.
-    """
-    global _setup_done
-    if mode() == "live":
-        from bokeh.io import output_notebook
-        from bokeh.resources import INLINE
-
-        output_notebook(INLINE, hide_banner=True)
-    _setup_done = True
-
-
-def show(fig: Figure):
-    """Display ``fig`` in the current mode (see :func:`mode`)."""
-    from IPython.display import HTML, display
-
-    if not _setup_done:  # a page that forgot setup(): load BokehJS once
-        setup()
-    if mode() == "static":
-        display(HTML(fig.static_html()))
-    else:
-        display(fig.live())
+def same_data(old, new) -> bool:
+    """True when two sources' data are equal, column by column."""
+    return set(old) == set(new) and all(same_values(old[c], new[c]) for c in new)

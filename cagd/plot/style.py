@@ -23,6 +23,10 @@ POLYGON = PALETTE["black"]  # control polygons and points
 SECOND = PALETTE["vermillion"]  # a second object: elevated polygon, B^(n+1), derivative
 REFERENCE = PALETTE["green"]  # the function being approximated, limits
 WARNING = PALETTE["vermillion"]
+GUIDE = "#888888"  # axes drawn in the plot, marker lines at a knot or a join
+FADED = "#999999"  # a reference drawn behind: the original curve, the unit circle
+FADED_DARK = "#666666"  # small reference dots, where FADED would be too pale
+HULL_FILL = "#dcebf7"  # a pale, opaque sky blue: overlapping triangles look like one region
 
 CURVE_WIDTH = 3
 POLYGON_WIDTH = 1.5
@@ -61,13 +65,6 @@ def new_plot(title: str = "", *, x_range=(-0.05, 1.05), y_range=None, height: in
     p.grid.grid_line_alpha = 0.35
     p.background_fill_color = "#ffffff"
     return p
-
-
-def control_polygon(p, source, legend_label: str | None = "control polygon", size: int = 8):
-    """Draw a control polygon (source columns x, y): black edges and hollow vertices."""
-    kwargs = {"legend_label": legend_label} if legend_label else {}
-    p.line("x", "y", source=source, color=POLYGON, line_width=POLYGON_WIDTH, **kwargs)
-    return p.scatter("x", "y", source=source, color=POLYGON, fill_color="white", size=size)
 
 
 def legend_below(p, ncols: int = 3):

@@ -163,15 +163,15 @@ def _api(base: str, token: str, path: str, method: str = "GET", timeout: float =
 
 def _expected_curve(eps: float) -> np.ndarray:
     from cagd import bernstein
-    from cagd.plot import chapter2
+    from cagd.plot.figures import bernstein as bernstein_figures
 
-    return bernstein.evaluate([1.0, 0.0, eps, 0.0, 1.0], chapter2.T)
+    return bernstein.evaluate([1.0, 0.0, eps, 0.0, 1.0], bernstein_figures.T)
 
 
 def _expected_verdict(eps: float):
-    from cagd.plot import chapter2
+    from cagd.plot.figures import bernstein as bernstein_figures
 
-    return chapter2.convexity_figure().compute(eps=eps)["verdict"]["text"]
+    return bernstein_figures.convexity_figure().compute(eps=eps)["verdict"]["text"]
 
 
 def _start_server(tmp: Path, root: Path, port: int, token: str, log):
@@ -476,10 +476,12 @@ T_INITIAL, T_STEP = 0.40, 0.02
 
 @pytest.mark.browser
 def test_live_drag_with_slider_in_jupyterlab():
-    """The de Casteljau figure has draggable points AND the t slider: in live mode a drag is
-    recomputed by Python (the points source's on_change calls redraw) at the current t."""
+    """The de Casteljau figure has draggable points AND the t slider. In live mode the t slider
+    is recomputed by Python, which also sends the drag callback the cagd matrices of the new t;
+    a drag is then redrawn in the browser by the same JavaScript as the static page, at the
+    current t (not the initial one)."""
     from cagd import curves
-    from cagd.plot import chapter3
+    from cagd.plot.figures import bezier_curves
 
     def scenario(page, wait, remaining):
         wait(f"the widgets render and BokehJS holds {DC_POINT!r}",
@@ -490,18 +492,18 @@ def test_live_drag_with_slider_in_jupyterlab():
         start = page.evaluate(_SOURCE_JS, DC_POINT)
         assert len(start) == 1, f"{len(start)} Bokeh documents hold {DC_POINT!r}"
         np.testing.assert_allclose([start[0]["x"][0], start[0]["y"][0]],
-                                   curves.evaluate(chapter3.CUBIC, T_INITIAL), rtol=0, atol=1e-12)
+                                   curves.evaluate(bezier_curves.CUBIC, T_INITIAL), rtol=0, atol=1e-12)
 
-        # (1) the t slider one step right: Python recomputes P(t) at t = 0.42
+        # (1) the t slider one step right: Python recomputes P(t) at t = 0.42 (and the drag matrices)
         t = T_INITIAL + T_STEP
         readout = _step_right(page, wait, remaining, DC_FIGURE, "t", T_INITIAL, _readout_near(t))
         wait(f"the kernel's observer updates {DC_POINT!r} after t moved", _MOVED_JS, 30,
              arg=[DC_POINT, [start[0]["x"][0], start[0]["y"][0]]], polling=100)
         moved = page.evaluate(_SOURCE_JS, DC_POINT)
         np.testing.assert_allclose([moved[0]["x"][0], moved[0]["y"][0]],
-                                   curves.evaluate(chapter3.CUBIC, t), rtol=0, atol=1e-12)
+                                   curves.evaluate(bezier_curves.CUBIC, t), rtol=0, atol=1e-12)
 
-        # (2) drag control point 1 with the mouse: Python recomputes P(t) at the current t
+        # (2) drag control point 1 with the mouse: P(t) follows at the current t
         plot = f"{DC_FIGURE}/drag-plot"
         page.evaluate(_SCROLL_TO_PLOT_JS, plot)
         xy = _settled_point_xy(page, plot, DC_POINTS, 1)
@@ -510,14 +512,14 @@ def test_live_drag_with_slider_in_jupyterlab():
         page.mouse.move(xy[0] + 4, xy[1] + 20, steps=4)
         page.mouse.move(xy[0] + 8, xy[1] + 45, steps=4)
         page.mouse.up()
-        wait(f"Python recomputes {DC_POINT!r} after the drag", _MOVED_JS, 30,
+        wait(f"{DC_POINT!r} follows the drag", _MOVED_JS, 30,
              arg=[DC_POINT, [moved[0]["x"][0], moved[0]["y"][0]]], polling=100)
         page.wait_for_timeout(500)  # the last of the drag's updates settles
         points = page.evaluate(_SOURCE_JS, DC_POINTS)
         assert len(points) == 1
         dragged = np.column_stack([points[0]["x"], points[0]["y"]])
-        assert not np.allclose(dragged, chapter3.CUBIC), "the drag did not move a control point"
-        np.testing.assert_allclose(dragged[[0, 2, 3]], chapter3.CUBIC[[0, 2, 3]], rtol=0, atol=0)
+        assert not np.allclose(dragged, bezier_curves.CUBIC), "the drag did not move a control point"
+        np.testing.assert_allclose(dragged[[0, 2, 3]], bezier_curves.CUBIC[[0, 2, 3]], rtol=0, atol=0)
         after = page.evaluate(_SOURCE_JS, DC_POINT)
         at_t = curves.evaluate(dragged, t)
         at_initial = curves.evaluate(dragged, T_INITIAL)
@@ -546,7 +548,7 @@ def test_live_lambda0_stop_and_farin_drag_in_jupyterlab():
     along its edge runs the handles' callback (nearest stop, product of ratios) in BokehJS:
     the weights must then be cagd's weights of the Farin points where the handles stopped."""
     from cagd import bernstein, circle, rational
-    from cagd.plot import chapter4
+    from cagd.plot.figures import rational_curves
 
     curve, farin = f"{QC_FIGURE}/curve", f"{FARIN_FIGURE}/farin"
     points_name, rational_curve = f"{FARIN_FIGURE}/points", f"{FARIN_FIGURE}/curve"
@@ -562,14 +564,14 @@ def test_live_lambda0_stop_and_farin_drag_in_jupyterlab():
         start = page.evaluate(_SOURCE_JS, curve)
         assert len(start) == 1
         np.testing.assert_allclose(_xy(start[0]), bernstein.evaluate(
-            circle.quarter_circle_cubic(circle.LAMBDA0), chapter4.T), rtol=0, atol=1e-12)
+            circle.quarter_circle_cubic(circle.LAMBDA0), rational_curves.T), rtol=0, atol=1e-12)
         _step_right(page, wait, remaining, QC_FIGURE, "λ", "0.5523", "(el) => el.textContent.trim() === '0.5667'")
         wait(f"the kernel's observer updates {curve!r}", _MOVED_JS, 30,
              arg=[curve, [start[0]["x"][1], start[0]["y"][1]]], polling=100)
         page.wait_for_timeout(300)
         moved = page.evaluate(_SOURCE_JS, curve)
         np.testing.assert_allclose(_xy(moved[0]), bernstein.evaluate(
-            circle.quarter_circle_cubic(17 / 30), chapter4.T), rtol=0, atol=1e-12)
+            circle.quarter_circle_cubic(17 / 30), rational_curves.T), rtol=0, atol=1e-12)
 
         # (2) drag Farin point 0 most of the way toward b_1
         plot = f"{FARIN_FIGURE}/drag-plot"
@@ -592,13 +594,13 @@ def test_live_lambda0_stop_and_farin_drag_in_jupyterlab():
         page.wait_for_timeout(300)
         shown = page.evaluate(_SOURCE_JS, farin)[0]
         weights = np.asarray(page.evaluate(_SOURCE_JS, points_name)[0]["w"])
-        stops = chapter4.farin_points_figure().drag.handles.tracks
+        stops = rational_curves.farin_points_figure().drag.handles.tracks
         for i, point in enumerate(_xy(shown)):  # every handle sits on a stop of its own edge
             assert np.abs(stops[i] - point).sum(axis=1).min() < 1e-12, f"Farin point {i} is off its stops"
-        np.testing.assert_allclose(weights, rational.weights_from_farin_points(chapter4.FARIN_CUBIC, _xy(shown)),
+        np.testing.assert_allclose(weights, rational.weights_from_farin_points(rational_curves.FARIN_CUBIC, _xy(shown)),
                                    rtol=1e-9)
         assert weights[1] > 2 * before[0]["w"][1], "moving f_0 toward b_1 must raise w_1"
         np.testing.assert_allclose(_xy(page.evaluate(_SOURCE_JS, rational_curve)[0]),
-                                   rational.evaluate(chapter4.FARIN_CUBIC, weights, chapter4.T), rtol=0, atol=1e-9)
+                                   rational.evaluate(rational_curves.FARIN_CUBIC, weights, rational_curves.T), rtol=0, atol=1e-9)
 
     _in_jupyterlab(RC_PAGE, scenario)

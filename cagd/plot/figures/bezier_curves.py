@@ -12,45 +12,23 @@ from __future__ import annotations
 import itertools
 
 import numpy as np
-from bokeh.models import Span
 
-from .. import bernstein, curves, planar, splines
-from . import style
-from .figure import Choice, Figure, LinearMap, Slider, register
+from ... import bernstein, curves, planar, splines
+from .. import parts, style
+from ..figure import Choice, Figure, LinearMap, Slider, register
 
-T = np.linspace(0.0, 1.0, 121)
+T = parts.T
 CUBIC = np.array([[0.0, 0.0], [0.25, 0.9], [0.8, 1.0], [1.0, 0.1]])
 _SUB = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 
 
-def _xy(points) -> dict:
-    points = np.asarray(points, dtype=float)
-    return {"x": points[:, 0], "y": points[:, 1]}
-
-
-def _curve(points, t=T) -> dict:
-    return _xy(curves.evaluate(points, t))
-
-
-def _matrix_of(operation, n: int):
-    """The matrix of a linear operation on control points: apply it to the identity."""
-    return np.asarray(operation(np.eye(n + 1)), dtype=float)
-
-
-def _xy_maps(target: str, matrix) -> list:
-    return [LinearMap(target, "x", matrix, input="x"), LinearMap(target, "y", matrix, input="y")]
-
-
-def _control_points(p, fig, color=style.POLYGON):
-    src = fig.source("points")
-    p.line("x", "y", source=src, color=color, line_width=style.POLYGON_WIDTH, legend_label="control polygon")
-    return p.scatter("x", "y", source=src, size=style.POINT_SIZE, color=color, fill_color="white",
-                     line_width=2)
+def _control_points(p, fig):
+    """The draggable control polygon of source "points"."""
+    return parts.control_polygon(p, fig.source("points"), draggable=True)
 
 
 def _plot(title: str):
-    return style.new_plot(title, x_range=(-0.25, 1.25), y_range=(-0.35, 1.25), x_label="x", y_label="y",
-                          tools="reset,save")
+    return parts.xy_plot(title, (-0.25, 1.25), (-0.35, 1.25), tools="reset,save")
 
 
 def _de_casteljau_figure(start_points, t: float, fid: str):
@@ -58,9 +36,9 @@ def _de_casteljau_figure(start_points, t: float, fid: str):
 
     def compute(t, points=start_points):
         levels = curves.de_casteljau(points, t)
-        out = {"points": _xy(points), "curve": _curve(points)}
+        out = {"points": parts.xy(points), "curve": parts.curve(points)}
         for r in range(1, n + 1):
-            out[f"level {r}"] = _xy(levels[r])
+            out[f"level {r}"] = parts.xy(levels[r])
         return out
 
     fig = Figure(fid, compute, [Slider("t", "t", 0, 1, 0.02, t)],
@@ -85,31 +63,31 @@ def _de_casteljau_figure(start_points, t: float, fid: str):
     basis = bernstein.basis_matrix(n, T)
 
     def level_matrix(r):
-        return lambda t: _matrix_of(lambda e: curves.de_casteljau(e, t)[r], n)
+        return lambda t: parts.matrix_of(lambda e: curves.de_casteljau(e, t)[r], n)
 
-    maps = _xy_maps("curve", basis)
+    maps = parts.xy_maps("curve", basis)
     for r in range(1, n + 1):
-        maps += _xy_maps(f"level {r}", level_matrix(r))
+        maps += parts.xy_maps(f"level {r}", level_matrix(r))
     fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
 
 
-@register
+@register("C3.T3.1-de-casteljau")
 def de_casteljau_figure(t: float = 0.4):
     """C3.T3.1, S2.4: the de Casteljau construction of a cubic at t; drag the points."""
     return _de_casteljau_figure(CUBIC, t, "C3.T3.1-de-casteljau")
 
 
-@register
+@register("S2.5-subdivision")
 def subdivision_figure(t0: float = 0.5):
     """S2.5, S2.6, C3.T3.2: subdivision at t0 into two curves; t0 > 1 extrapolates."""
     n = len(CUBIC) - 1
 
     def compute(t0, points=CUBIC):
         left, right = curves.subdivide(points, t0)
-        return {"points": _xy(points), "left": _xy(left), "right": _xy(right),
-                "left curve": _curve(left), "right curve": _curve(right)}
+        return {"points": parts.xy(points), "left": parts.xy(left), "right": parts.xy(right),
+                "left curve": parts.curve(left), "right curve": parts.curve(right)}
 
     fig = Figure("S2.5-subdivision", compute, [Slider("t0", "t₀", -0.5, 1.5, 0.05, t0)],
                  caption="Subdivision: the de Casteljau points at t₀ are the control points of the "
@@ -124,31 +102,30 @@ def subdivision_figure(t0: float = 0.5):
     for name, color in (("left", style.PALETTE["blue"]), ("right", style.PALETTE["vermillion"])):
         p.line("x", "y", source=fig.source(f"{name} curve"), color=color, line_width=style.CURVE_WIDTH,
                legend_label=f"{name} piece")
-        p.line("x", "y", source=fig.source(name), color=color, line_dash="dashed", line_width=1.5)
-        p.scatter("x", "y", source=fig.source(name), color=color, size=7)
+        parts.derived_polygon(p, fig.source(name), color, dash="dashed")
     handles = _control_points(p, fig)
     style.legend_below(p)
     basis = bernstein.basis_matrix(n, T)
 
     def piece(k):
-        return lambda t0: _matrix_of(lambda e: curves.subdivide(e, t0)[k], n)
+        return lambda t0: parts.matrix_of(lambda e: curves.subdivide(e, t0)[k], n)
 
-    maps = _xy_maps("left", piece(0)) + _xy_maps("right", piece(1))
-    maps += _xy_maps("left curve", lambda t0: basis @ piece(0)(t0))
-    maps += _xy_maps("right curve", lambda t0: basis @ piece(1)(t0))
+    maps = parts.xy_maps("left", piece(0)) + parts.xy_maps("right", piece(1))
+    maps += parts.xy_maps("left curve", lambda t0: basis @ piece(0)(t0))
+    maps += parts.xy_maps("right curve", lambda t0: basis @ piece(1)(t0))
     # (each _xy_maps call shares one matrix function between x and y, so it is sent once)
     fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
 
 
-@register
+@register("S2.7-elevation")
 def curve_elevation_figure(r: int = 1):
     """S2.7, C3.4: a cubic elevated r times; the polygons approach the curve, inside its hull."""
     n = len(CUBIC) - 1
 
     def compute(r, points=CUBIC):
-        return {"points": _xy(points), "curve": _curve(points), "elevated": _xy(curves.elevate(points, r))}
+        return {"points": parts.xy(points), "curve": parts.curve(points), "elevated": parts.xy(curves.elevate(points, r))}
 
     fig = Figure("S2.7-elevation", compute, [Slider("r", "elevations r", 0, 20, 1, r)],
                  caption="Degree elevation of a curve: the same cubic written with degree 3 + r. "
@@ -159,26 +136,25 @@ def curve_elevation_figure(r: int = 1):
                      "control points can be dragged.")
     p = _plot("elevated control polygon")
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="P")
-    p.line("x", "y", source=fig.source("elevated"), color=style.SECOND, line_width=1.5, legend_label="elevated")
-    p.scatter("x", "y", source=fig.source("elevated"), color=style.SECOND, size=6)
+    parts.derived_polygon(p, fig.source("elevated"), style.SECOND, legend_label="elevated", size=6)
     handles = _control_points(p, fig)
     style.legend_below(p)
-    maps = _xy_maps("curve", bernstein.basis_matrix(n, T))
-    maps += _xy_maps("elevated", lambda r: _matrix_of(lambda e: curves.elevate(e, r), n))
+    maps = parts.xy_maps("curve", bernstein.basis_matrix(n, T))
+    maps += parts.xy_maps("elevated", lambda r: parts.matrix_of(lambda e: curves.elevate(e, r), n))
     fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
 
 
-@register
+@register("S2.8-hodograph")
 def hodograph_figure():
     """S2.8, C3.2: the hodograph P' = n Σ Δb_i B_i^(n-1) beside its curve."""
     n = len(CUBIC) - 1
 
     def compute(points=CUBIC):
         h = curves.hodograph(points)
-        return {"points": _xy(points), "curve": _curve(points), "hodograph": _xy(h),
-                "hodograph curve": _curve(h)}
+        return {"points": parts.xy(points), "curve": parts.curve(points), "hodograph": parts.xy(h),
+                "hodograph curve": parts.curve(h)}
 
     fig = Figure("S2.8-hodograph", compute,
                  caption="The hodograph: the derivative P′ is a Bézier curve of degree n − 1 with "
@@ -192,14 +168,13 @@ def hodograph_figure():
     style.legend_below(p)
     q = style.new_plot("the hodograph P′", x_range=(-4, 4), y_range=(-4, 4), x_label="x′", y_label="y′",
                        tools="reset,save")
-    q.add_layout(Span(location=0, dimension="width", line_color="#888888"))
-    q.add_layout(Span(location=0, dimension="height", line_color="#888888"))
+    parts.guide(q)
+    parts.guide(q, dimension="height")
     q.line("x", "y", source=fig.source("hodograph curve"), color=style.SECOND, line_width=style.CURVE_WIDTH)
-    q.line("x", "y", source=fig.source("hodograph"), color=style.POLYGON, line_width=1.5)
-    q.scatter("x", "y", source=fig.source("hodograph"), color=style.POLYGON, size=7)
-    h_matrix = _matrix_of(curves.hodograph, n)
-    maps = _xy_maps("curve", bernstein.basis_matrix(n, T)) + _xy_maps("hodograph", h_matrix)
-    maps += _xy_maps("hodograph curve", bernstein.basis_matrix(n - 1, T) @ h_matrix)
+    parts.derived_polygon(q, fig.source("hodograph"), style.POLYGON)
+    h_matrix = parts.matrix_of(curves.hodograph, n)
+    maps = parts.xy_maps("curve", bernstein.basis_matrix(n, T)) + parts.xy_maps("hodograph", h_matrix)
+    maps += parts.xy_maps("hodograph curve", bernstein.basis_matrix(n - 1, T) @ h_matrix)
     fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = style.side_by_side(p, q)
     return fig
@@ -211,17 +186,13 @@ JOIN_FIRST = np.array([[0.0, 0.0], [0.3, 0.8], [0.8, 1.0], [1.2, 0.6]])
 JOIN_FREE = np.array([[1.7, 0.3], [1.9, -0.4], [2.4, -0.2]])  # q1, q2, q3 where the join leaves them free
 
 
-def _signed_curvature_along(points, t=T):
-    return curves.curvature(points, t)
-
-
 def _join_report_text(p, q) -> str:
     report = splines.join_continuity(p, q)
     marks = [f"{name} {'✓' if getattr(report, name) else '✗'}" for name in ("C0", "GC1", "GC2", "C1", "C2")]
     return "at the join: " + "  ".join(marks)
 
 
-@register
+@register("C3.5-joins")
 def joins_figure(alpha: float = 1.5, eta: float = 1.0):
     """C3.5: a second cubic joined with GC0, GC1 or GC2; α scales the tangent, η is free."""
 
@@ -234,8 +205,8 @@ def joins_figure(alpha: float = 1.5, eta: float = 1.0):
         else:
             head = splines.gc2_join(p, alpha, eta)
         q = np.vstack([head, JOIN_FREE[len(head) - 1:]])
-        return {"q": _xy(q), "q curve": _curve(q),
-                "q curvature": {"x": 1 + T, "y": _signed_curvature_along(q)},
+        return {"q": parts.xy(q), "q curve": parts.curve(q),
+                "q curvature": {"x": 1 + T, "y": curves.curvature(q, T)},
                 "label": {"text": [_join_report_text(p, q)]}}
 
     controls = [Choice("join", "join", ["GC2", "GC1", "GC0"], "GC2"),
@@ -248,23 +219,19 @@ def joins_figure(alpha: float = 1.5, eta: float = 1.0):
                  alt="Left: two cubic Bézier curves meeting at a point, with their control polygons; "
                      "right: the signed curvature along both, against the parameter. A menu chooses "
                      "the kind of join and sliders set α and η.")
-    p = style.new_plot("two joined cubics", x_range=(-0.2, 2.8), y_range=(-1.4, 1.4), x_label="x",
-                       y_label="y")
-    first = _xy(JOIN_FIRST)
-    p.line(first["x"], first["y"], color=style.CURVE, line_dash="dashed", line_width=1.5)
-    p.scatter(first["x"], first["y"], color=style.CURVE, size=7)
-    c = _curve(JOIN_FIRST)
+    p = parts.xy_plot("two joined cubics", (-0.2, 2.8), (-1.4, 1.4))
+    parts.derived_polygon(p, parts.xy(JOIN_FIRST), style.CURVE, dash="dashed")
+    c = parts.curve(JOIN_FIRST)
     p.line(c["x"], c["y"], color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="first cubic P")
-    p.line("x", "y", source=fig.source("q"), color=style.PALETTE["orange"], line_dash="dashed", line_width=1.5)
-    p.scatter("x", "y", source=fig.source("q"), color=style.PALETTE["orange"], size=7)
+    parts.derived_polygon(p, fig.source("q"), style.PALETTE["orange"], dash="dashed")
     p.line("x", "y", source=fig.source("q curve"), color=style.PALETTE["orange"], line_width=style.CURVE_WIDTH,
            legend_label="second cubic Q")
     style.legend_below(p, ncols=2)
     k = style.new_plot("signed curvature", x_range=(-0.05, 2.05), y_range=(-12, 12), x_label="t (P on [0,1], Q on [1,2])",
                        y_label="κ")
-    k.line(T, _signed_curvature_along(JOIN_FIRST), color=style.CURVE, line_width=2)
+    k.line(T, curves.curvature(JOIN_FIRST, T), color=style.CURVE, line_width=2)
     k.line("x", "y", source=fig.source("q curvature"), color=style.PALETTE["orange"], line_width=2)
-    k.add_layout(Span(location=1, dimension="height", line_color="#888888", line_dash="dotted"))
+    parts.guide(k, 1, "height", dash="dotted")
     fig.layout = fig.with_readout("label", style.side_by_side(p, k))
     return fig
 
@@ -275,7 +242,7 @@ SPLINE_FIRST = np.array([[0.0, 0.0], [0.4, 0.9], [1.0, 1.0], [1.4, 0.4]])
 SPLINE_FREE = np.array([[1.8, -0.1], [2.4, -0.2], [3.0, 0.5]])
 
 
-@register
+@register("S4-splines")
 def spline_figure(rho: float = 1.0):
     """S4: the second segment's first r + 1 points from the C^r conditions and the knot ratio."""
 
@@ -290,7 +257,7 @@ def spline_figure(rho: float = 1.0):
         d1 = [curves.evaluate(curves.derivative(s, 1), T) / du for s, du in ((SPLINE_FIRST, 1.0), (q, rho))]
         d2 = [curves.evaluate(curves.derivative(s, 2), T) / du**2 for s, du in ((SPLINE_FIRST, 1.0), (q, rho))]
         report = splines.parametric_continuity([SPLINE_FIRST, q], knots, 3)
-        return {"q": _xy(q), "spline": _xy(values),
+        return {"q": parts.xy(q), "spline": parts.xy(values),
                 "d1": {"x": np.concatenate([T, 1 + rho * T]), "y": np.concatenate([d1[0][:, 0], d1[1][:, 0]])},
                 "d2": {"x": np.concatenate([T, 1 + rho * T]), "y": np.concatenate([d2[0][:, 0], d2[1][:, 0]])},
                 "label": {"text": [f"Δu₁ : Δu₀ = {rho:g}; the spline is C{report.orders[0]} at the knot"]}}
@@ -305,17 +272,14 @@ def spline_figure(rho: float = 1.0):
                  alt="Left: a curve made of two cubic segments with their control polygons; right: "
                      "the first and second derivatives of its x coordinate against u, continuous or "
                      "jumping at the knot. A menu sets the continuity order, a slider the knot ratio.")
-    p = style.new_plot("spline of two cubics", x_range=(-0.3, 4.5), y_range=(-2.5, 2.0), x_label="x", y_label="y")
-    first = _xy(SPLINE_FIRST)
-    p.line(first["x"], first["y"], color=style.CURVE, line_dash="dashed", line_width=1.5)
-    p.scatter(first["x"], first["y"], color=style.CURVE, size=7)
-    p.line("x", "y", source=fig.source("q"), color=style.PALETTE["orange"], line_dash="dashed", line_width=1.5)
-    p.scatter("x", "y", source=fig.source("q"), color=style.PALETTE["orange"], size=7)
+    p = parts.xy_plot("spline of two cubics", (-0.3, 4.5), (-2.5, 2.0))
+    parts.derived_polygon(p, parts.xy(SPLINE_FIRST), style.CURVE, dash="dashed")
+    parts.derived_polygon(p, fig.source("q"), style.PALETTE["orange"], dash="dashed")
     p.line("x", "y", source=fig.source("spline"), color=style.POLYGON, line_width=style.CURVE_WIDTH)
     d = style.new_plot("x′(u) and x″(u)", x_range=(-0.1, 4.1), y_range=(-12, 12), x_label="u", y_label="")
     d.line("x", "y", source=fig.source("d1"), color=style.PALETTE["green"], line_width=2, legend_label="x′(u)")
     d.line("x", "y", source=fig.source("d2"), color=style.PALETTE["purple"], line_width=2, legend_label="x″(u)")
-    d.add_layout(Span(location=1, dimension="height", line_color="#888888", line_dash="dotted"))
+    parts.guide(d, 1, "height", dash="dotted")
     d.legend.location = "bottom_left"
     fig.layout = fig.with_readout("label", style.side_by_side(p, d))
     return fig
@@ -326,14 +290,14 @@ def spline_figure(rho: float = 1.0):
 HULL_QUARTIC = np.array([[0.0, 0.0], [0.1, 1.0], [0.6, -0.2], [1.1, 1.1], [1.2, 0.1]])
 
 
-@register
+@register("C3.3-hull")
 def hull_figure(r: int = 0):
     """C3.3, C3.4: the curve lies in the hull of its control points; elevation shrinks the hull."""
 
     def compute(r):
         elevated = curves.elevate(HULL_QUARTIC, r)
         hull = curves.convex_hull(elevated)
-        return {"elevated": _xy(elevated), "hull": _xy(np.vstack([hull, hull[:1]])),
+        return {"elevated": parts.xy(elevated), "hull": parts.xy(np.vstack([hull, hull[:1]])),
                 "label": {"text": [f"degree {4 + r}: the hull of {len(elevated)} control points"]}}
 
     fig = Figure("C3.3-hull", compute, [Slider("r", "elevations r", 0, 12, 1, r)],
@@ -344,15 +308,13 @@ def hull_figure(r: int = 0):
                  alt="A quartic Bézier curve inside the shaded convex hull of its control points; the "
                      "dashed outline is the hull of the original points and a slider elevates the "
                      "degree, shrinking the shaded hull toward the curve.")
-    p = style.new_plot("convex hull of the control points", x_range=(-0.2, 1.4), y_range=(-0.4, 1.3),
-                       x_label="x", y_label="y")
+    p = parts.xy_plot("convex hull of the control points", (-0.2, 1.4), (-0.4, 1.3))
     p.patch("x", "y", source=fig.source("hull"), color=style.PALETTE["sky"], alpha=0.3, line_color=style.PALETTE["sky"])
     original = curves.convex_hull(HULL_QUARTIC)
     p.line(np.append(original[:, 0], original[0, 0]), np.append(original[:, 1], original[0, 1]),
-           color="#777777", line_dash="dashed", legend_label="hull of the degree 4 points")
-    p.line("x", "y", source=fig.source("elevated"), color=style.POLYGON, line_width=1.2)
-    p.scatter("x", "y", source=fig.source("elevated"), color=style.POLYGON, size=6)
-    c = _curve(HULL_QUARTIC)
+           color=style.FADED, line_dash="dashed", legend_label="hull of the degree 4 points")
+    parts.derived_polygon(p, fig.source("elevated"), style.POLYGON, size=6, line_width=1.2)
+    c = parts.curve(HULL_QUARTIC)
     p.line(c["x"], c["y"], color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="P")
     style.legend_below(p, ncols=2)
     fig.layout = fig.with_readout("label", p)
@@ -361,7 +323,7 @@ def hull_figure(r: int = 0):
 
 # -- S2.3: affine invariance ----------------------------------------------------------------
 
-@register
+@register("S2.3-affine")
 def affine_figure(angle: float = 30.0, shear: float = 0.5):
     """S2.3, C3.T3.1: mapping the control points maps the curve (affine invariance)."""
     samples = np.linspace(0, 1, 13)
@@ -372,7 +334,7 @@ def affine_figure(angle: float = 30.0, shear: float = 0.5):
         shift = np.array([1.2, 0.2])
         mapped_points = CUBIC @ matrix.T + shift
         mapped_samples = curves.evaluate(CUBIC, samples) @ matrix.T + shift
-        return {"points": _xy(mapped_points), "curve": _curve(mapped_points), "samples": _xy(mapped_samples)}
+        return {"points": parts.xy(mapped_points), "curve": parts.curve(mapped_points), "samples": parts.xy(mapped_samples)}
 
     controls = [Slider("angle", "rotation (degrees)", -180, 180, 30, angle), Slider("shear", "shear", -1, 1, 0.5, shear)]
     fig = Figure("S2.3-affine", compute, controls,
@@ -385,10 +347,9 @@ def affine_figure(angle: float = 30.0, shear: float = 0.5):
     p = style.new_plot("map the points, or map the curve", x_range=(-1.5, 3.0), y_range=(-1.5, 2.5),
                        x_label="x", y_label="y")
     p.match_aspect = True
-    original = _curve(CUBIC)
-    p.line(original["x"], original["y"], color="#999999", line_width=2, legend_label="original curve")
-    p.line("x", "y", source=fig.source("points"), color=style.POLYGON, line_width=style.POLYGON_WIDTH)
-    p.scatter("x", "y", source=fig.source("points"), color=style.POLYGON, fill_color="white", size=8)
+    original = parts.curve(CUBIC)
+    p.line(original["x"], original["y"], color=style.FADED, line_width=2, legend_label="original curve")
+    parts.control_polygon(p, fig.source("points"), legend_label=None)
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH,
            legend_label="curve of the mapped points")
     p.scatter("x", "y", source=fig.source("samples"), color=style.PALETTE["orange"], size=7,
@@ -408,9 +369,6 @@ LOW_DEGREE_POINTS = {
 }
 
 
-HULL_FILL = "#dcebf7"  # a pale, opaque sky blue: overlapping triangles look like one region
-
-
 def _triangles(n: int) -> list:
     """Every triangle (i, j, k), i < j < k, of the points b_0, ..., b_n.
 
@@ -426,8 +384,8 @@ def _degree_figure(n: int):
 
     def compute(points=LOW_DEGREE_POINTS[n]):
         points = np.asarray(points, dtype=float)
-        out = {"points": _xy(points), "curve": _curve(points)}
-        out.update({f"hull {m}": _xy(points[list(ijk)]) for m, ijk in enumerate(triangles)})
+        out = {"points": parts.xy(points), "curve": parts.curve(points)}
+        out.update({f"hull {m}": parts.xy(points[list(ijk)]) for m, ijk in enumerate(triangles)})
         return out
 
     if n == 1:
@@ -441,13 +399,13 @@ def _degree_figure(n: int):
     fig = Figure(f"S2.3-degree-{n}", compute, caption=caption,
                  alt=f"A Bézier curve of degree {n} with its {n + 1} draggable control points and the "
                      f"control polygon" + ("." if n == 1 else ", over the shaded convex hull of the points."))
-    p = style.new_plot(f"degree {n}", x_range=(-0.3, 1.3), y_range=(-0.45, 1.3), x_label="x", y_label="y",
+    p = parts.xy_plot(f"degree {n}", (-0.3, 1.3), (-0.45, 1.3),
                        height=290, tools="reset,save")
-    maps = _xy_maps("curve", bernstein.basis_matrix(n, T))
+    maps = parts.xy_maps("curve", bernstein.basis_matrix(n, T))
     for m, ijk in enumerate(triangles):  # under everything else: drawn first
-        p.patch("x", "y", source=fig.source(f"hull {m}"), fill_color=HULL_FILL, fill_alpha=1, line_alpha=0,
+        p.patch("x", "y", source=fig.source(f"hull {m}"), fill_color=style.HULL_FILL, fill_alpha=1, line_alpha=0,
                 **({"legend_label": "convex hull"} if m == 0 else {}))
-        maps += _xy_maps(f"hull {m}", np.eye(n + 1)[list(ijk)])
+        maps += parts.xy_maps(f"hull {m}", np.eye(n + 1)[list(ijk)])
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="P")
     handles = _control_points(p, fig)
     style.legend_below(p)
@@ -456,25 +414,25 @@ def _degree_figure(n: int):
     return fig
 
 
-@register
+@register("S2.3-degree-1")
 def degree1_figure():
     """S2.3: degree 1, a segment (C3.3)."""
     return _degree_figure(1)
 
 
-@register
+@register("S2.3-degree-2")
 def degree2_figure():
     """S2.3: degree 2, a parabola (C3.3)."""
     return _degree_figure(2)
 
 
-@register
+@register("S2.3-degree-3")
 def degree3_figure():
     """S2.3: degree 3."""
     return _degree_figure(3)
 
 
-@register
+@register("S2.3-degree-4")
 def degree4_figure():
     """S2.3: degree 4."""
     return _degree_figure(4)
@@ -482,7 +440,7 @@ def degree4_figure():
 
 # -- S2.5, C3.T3.2: repeated subdivision ------------------------------------------------------
 
-@register
+@register("S2.5-repeated")
 def repeated_subdivision_figure(depth: int = 1):
     """S2.5 fig. 12: 2^k pieces after k halvings; their polygons close in on the curve fast."""
     n = len(CUBIC) - 1
@@ -490,7 +448,7 @@ def repeated_subdivision_figure(depth: int = 1):
     def compute(depth, points=CUBIC):
         pieces = curves.subdivide_repeatedly(points, depth)  # (2^k, n + 1, 2)
         # consecutive pieces share an end point, so their polygons chain into one polyline
-        return {"points": _xy(points), "pieces": _xy(pieces.reshape(-1, 2)), "curve": _curve(points)}
+        return {"points": parts.xy(points), "pieces": parts.xy(pieces.reshape(-1, 2)), "curve": parts.curve(points)}
 
     fig = Figure("S2.5-repeated", compute, [Slider("depth", "halvings k", 0, 5, 1, depth)],
                  caption="Repeated subdivision at t = 1/2: after k steps the curve is cut into 2^k "
@@ -500,31 +458,30 @@ def repeated_subdivision_figure(depth: int = 1):
                      "polygons of its pieces after k halvings; a slider sets k from 0 to 5.")
     p = _plot("control polygons of the 2^k pieces")
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="P")
-    p.line("x", "y", source=fig.source("pieces"), color=style.SECOND, line_width=1.5, legend_label="pieces")
-    p.scatter("x", "y", source=fig.source("pieces"), color=style.SECOND, size=5)
+    parts.derived_polygon(p, fig.source("pieces"), style.SECOND, legend_label="pieces", size=5)
     handles = _control_points(p, fig)
     style.legend_below(p)
-    maps = _xy_maps("curve", bernstein.basis_matrix(n, T))
-    maps += _xy_maps("pieces", lambda depth: _matrix_of(
+    maps = parts.xy_maps("curve", bernstein.basis_matrix(n, T))
+    maps += parts.xy_maps("pieces", lambda depth: parts.matrix_of(
         lambda e: curves.subdivide_repeatedly(e, depth).reshape(-1, n + 1), n))
     fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
 
 
-@register
+@register("S2.4-de-casteljau-1")
 def de_casteljau1_figure(t: float = 0.4):
     """S2.4 fig. 6: de Casteljau for degree 1 is linear interpolation."""
     return _de_casteljau_figure(LOW_DEGREE_POINTS[1], t, "S2.4-de-casteljau-1")
 
 
-@register
+@register("S2.4-de-casteljau-2")
 def de_casteljau2_figure(t: float = 0.4):
     """S2.4 fig. 8: de Casteljau for degree 2."""
     return _de_casteljau_figure(LOW_DEGREE_POINTS[2], t, "S2.4-de-casteljau-2")
 
 
-@register
+@register("S2.4-de-casteljau-4")
 def de_casteljau4_figure(t: float = 0.4):
     """S2.4: de Casteljau for degree 4."""
     return _de_casteljau_figure(LOW_DEGREE_POINTS[4], t, "S2.4-de-casteljau-4")
@@ -548,7 +505,7 @@ def _convexity_verdict(points, inflections) -> str:
             else "polygon NOT convex ✗, curve NOT convex ✗")
 
 
-@register
+@register("C3.T3.3-convexity")
 def curve_convexity_figure(h: float = 1.2):
     """C3.T3.3: a convex polygon gives a convex curve, but a convex curve may have a dented polygon."""
 
@@ -556,9 +513,9 @@ def curve_convexity_figure(h: float = 1.2):
         points = CONVEX_QUARTIC.copy()
         points[2, 1] = h
         inflections = planar.curvature_sign_changes(points)
-        return {"points": _xy(points), "b2": _xy(points[2:3]), "curve": _curve(points),
+        return {"points": parts.xy(points), "b2": parts.xy(points[2:3]), "curve": parts.curve(points),
                 "curvature": {"x": T, "y": curves.curvature(points, T)},
-                "inflections": _xy(curves.evaluate(points, inflections).reshape(-1, 2)),
+                "inflections": parts.xy(curves.evaluate(points, inflections).reshape(-1, 2)),
                 "inflection t": {"x": inflections, "y": np.zeros_like(inflections)},
                 "verdict": {"text": [f"h = {h:.2f}: " + _convexity_verdict(points, inflections)]}}
 
@@ -587,7 +544,7 @@ def curve_convexity_figure(h: float = 1.2):
     style.legend_below(p, ncols=3)
     k = style.new_plot("signed curvature κ(t)", x_range=(-0.02, 1.02), y_range=(-10, 3), x_label="t",
                        y_label="κ", tools="reset,save")
-    k.add_layout(Span(location=0, dimension="width", line_color="#888888"))
+    parts.guide(k)
     k.line("x", "y", source=fig.source("curvature"), color=style.CURVE, line_width=2)
     k.scatter("x", "y", source=fig.source("inflection t"), size=10, color=style.WARNING)
     fig.layout = fig.with_readout("verdict", style.side_by_side(p, k))

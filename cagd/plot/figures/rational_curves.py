@@ -3,33 +3,31 @@
 from __future__ import annotations
 
 import numpy as np
-from bokeh.models import ColorBar, FixedTicker, LinearColorMapper, Span
+from bokeh.models import ColorBar, FixedTicker, LinearColorMapper
 
-from .. import bernstein, circle, rational
-from . import style
-from .figure import Figure, Handles, LinearMap, Slider, register
+from ... import bernstein, circle, rational
+from .. import parts, style
+from ..figure import ColumnSlider, Figure, Handles, LinearMap, Slider, register
 
-T = np.linspace(0.0, 1.0, 161)
+T = parts.T
 ARC = np.linspace(0.0, np.pi / 2, 91)
 
 
-def _xy(points) -> dict:
-    points = np.asarray(points, dtype=float)
-    return {"x": points[:, 0], "y": points[:, 1]}
-
-
 def _plot(title, x_range, y_range, **kwargs):
-    p = style.new_plot(title, x_range=x_range, y_range=y_range, x_label="x", y_label="y", **kwargs)
-    p.match_aspect = True
-    return p
+    return parts.xy_plot(title, x_range, y_range, equal_aspect=True, **kwargs)
+
+
+def _draggable_points(p, fig, legend_label=None):
+    """The control polygon of source "points", whose vertices the reader drags."""
+    return parts.control_polygon(p, fig.source("points"), legend_label=legend_label, draggable=True)
 
 
 def _against_the_circle(fig, title, x_range, y_range, curve_label):
     """A plot of the unit circle with the figure's sources "polygon" and "curve" on it."""
     p = _plot(title, x_range, y_range)
     t = np.linspace(0, 2 * np.pi, 241)
-    p.line(np.cos(t), np.sin(t), color="#999999", line_width=2, legend_label="unit circle")
-    style.control_polygon(p, fig.source("polygon"))
+    p.line(np.cos(t), np.sin(t), color=style.FADED, line_width=2, legend_label="unit circle")
+    parts.control_polygon(p, fig.source("polygon"))
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH,
            legend_label=curve_label)
     style.legend_below(p)
@@ -57,7 +55,7 @@ def _describe_lambda(lam: float) -> str:
     return "no inflection, no cusp, no loop"
 
 
-@register
+@register("C4.1-quarter-circle")
 def quarter_circle_figure(lam: float = circle.LAMBDA0):
     """C4.1–C4.3: the cubic (1,0), (1,λ), (λ,1), (0,1) against the quarter circle, and ε(t)."""
 
@@ -70,7 +68,7 @@ def quarter_circle_figure(lam: float = circle.LAMBDA0):
         elif np.isclose(lam, 2.0):
             marks.append(bernstein.evaluate(points, 0.5))
         marks = np.array(marks).reshape(-1, 2)
-        return {"curve": _xy(curve), "polygon": _xy(points), "marks": _xy(marks),
+        return {"curve": parts.xy(curve), "polygon": parts.xy(points), "marks": parts.xy(marks),
                 "error": {"x": T, "y": circle.radial_error(lam, T)},
                 "label": {"text": [_describe_lambda(lam) + f";  max |ε| = {np.abs(circle.radial_error(lam, T)).max():.5f}"]}}
 
@@ -86,8 +84,8 @@ def quarter_circle_figure(lam: float = circle.LAMBDA0):
                      "polygon; marked points show inflections, the cusp or the double point. Right: "
                      "the radial error as a function of t. A slider moves λ from 0 to 3.")
     p = _plot("the cubic and the quarter circle", (-0.6, 1.9), (-0.6, 1.9))
-    p.line(np.cos(ARC), np.sin(ARC), color="#999999", line_width=2, legend_label="unit circle")
-    style.control_polygon(p, fig.source("polygon"))
+    p.line(np.cos(ARC), np.sin(ARC), color=style.FADED, line_width=2, legend_label="unit circle")
+    parts.control_polygon(p, fig.source("polygon"))
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="P")
     p.scatter("x", "y", source=fig.source("marks"), color=style.WARNING, size=11, marker="diamond",
               legend_label="inflection / cusp / double point")
@@ -101,14 +99,14 @@ def quarter_circle_figure(lam: float = circle.LAMBDA0):
 
 def _inner_weight_sliders(weights, top: float = 4):
     """Sliders for w₁ and w₂ of a rational cubic, setting the draggable points' w column."""
-    return [Slider(f"w{i}", f"weight w{'₁₂'[i - 1]}", 0.1, top, 0.1, float(weights[i]), bind=("w", i))
+    return [ColumnSlider(f"w{i}", f"weight w{'₁₂'[i - 1]}", 0.1, top, 0.1, float(weights[i]), column="w", index=i)
             for i in (1, 2)]
 
 
 RATIONAL_CUBIC = np.array([[0.0, 0.0], [0.2, 1.0], [0.9, 1.1], [1.0, 0.0]])
 
 
-@register
+@register("C4.4-weights")
 def weights_figure():
     """C4.4, S3: drag the control points and change the inner weights of a rational cubic."""
     n = len(RATIONAL_CUBIC) - 1
@@ -117,8 +115,8 @@ def weights_figure():
     def compute(points=RATIONAL_CUBIC, weights=w0):
         points = np.asarray(points, dtype=float)
         return {"points": {"x": points[:, 0], "y": points[:, 1], "w": np.asarray(weights, dtype=float)},
-                "curve": _xy(rational.evaluate(points, weights, T)),
-                "polynomial": _xy(bernstein.evaluate(points, T))}
+                "curve": parts.xy(rational.evaluate(points, weights, T)),
+                "polynomial": parts.xy(bernstein.evaluate(points, T))}
 
     controls = _inner_weight_sliders(w0, top=5)
     fig = Figure("C4.4-weights", compute, controls,
@@ -130,24 +128,21 @@ def weights_figure():
                      "polynomial curve with the same control points; two sliders change the weights "
                      "of the inner control points.")
     p = _plot("rational cubic — drag the points", (-0.3, 1.3), (-0.3, 1.3), tools="reset,save")
-    p.line("x", "y", source=fig.source("polynomial"), color="#999999", line_dash="dashed", line_width=2,
+    p.line("x", "y", source=fig.source("polynomial"), color=style.FADED, line_dash="dashed", line_width=2,
            legend_label="all weights 1")
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH,
            legend_label="rational curve")
-    src = fig.source("points")
-    p.line("x", "y", source=src, color=style.POLYGON, line_width=style.POLYGON_WIDTH)
-    handles = p.scatter("x", "y", source=src, size=style.POINT_SIZE, color=style.POLYGON, fill_color="white",
-                        line_width=2)
+    handles = _draggable_points(p, fig, None)
     style.legend_below(p, ncols=2)
     basis = bernstein.basis_matrix(n, T)
-    maps = [LinearMap("curve", c, basis, input=c, weights="w") for c in ("x", "y")]
-    maps += [LinearMap("polynomial", c, basis, input=c) for c in ("x", "y")]
+    maps = parts.xy_maps("curve", basis, weights="w")
+    maps += parts.xy_maps("polynomial", basis)
     fig.draggable(p, "points", {"points": ("x", "y"), "weights": "w"}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
 
 
-@register
+@register("C4.5-arc")
 def circular_arc_figure(theta: float = 0.0):
     """C4.5: the exact circular arc from (cos θ, sin θ) to (−cos θ, sin θ) as a rational cubic."""
 
@@ -158,7 +153,7 @@ def circular_arc_figure(theta: float = 0.0):
         radius_error = np.max(np.abs(np.hypot(curve[:, 0], curve[:, 1]) - 1))
         text = (f"θ = {theta:.2f}: λ = {lam:.4f}, ω = {omega:.4f}; "
                 f"max | |P(t)| − 1 | = {radius_error:.1e}")
-        return {"curve": _xy(curve), "polygon": _xy(arc.points), "label": {"text": [text]}}
+        return {"curve": parts.xy(curve), "polygon": parts.xy(arc.points), "label": {"text": [text]}}
 
     fig = Figure("C4.5-arc", compute, [Slider("theta", "θ", -0.5, 1.5, 0.02, theta)],
                  caption="An exact circular arc, symmetric about the y-axis, from (cos θ, sin θ) "
@@ -176,7 +171,7 @@ SHAPE_COLORS = [style.PALETTE["sky"], style.PALETTE["green"], style.PALETTE["ora
                 style.PALETTE["black"], style.PALETTE["purple"]]
 
 
-@register
+@register("C4.6-classification")
 def classification_figure():
     """C4.6: the (λ, μ) plane of cubics (1,0), (1,λ), (μ,1), (0,1); drag the point, see the curve."""
     lams = np.linspace(0.01, 4.0, 160)
@@ -186,8 +181,8 @@ def classification_figure():
     def compute(choice=start):
         lam, mu = np.asarray(choice, dtype=float).reshape(2)
         return {"choice": {"x": [lam], "y": [mu]},
-                "curve": _xy(bernstein.evaluate(circle.tangent_cubic(lam, mu), T)),
-                "polygon": _xy(circle.tangent_cubic(lam, mu))}
+                "curve": parts.xy(bernstein.evaluate(circle.tangent_cubic(lam, mu), T)),
+                "polygon": parts.xy(circle.tangent_cubic(lam, mu))}
 
     fig = Figure("C4.6-classification", compute,
                  caption="Shapes of planar cubics with control points (1, 0), (1, λ), (μ, 1), (0, 1): "
@@ -211,7 +206,7 @@ def classification_figure():
                    label_standoff=6, width=12)
     p.add_layout(bar, "right")
     q = _plot("the cubic", (-0.8, 4.2), (-0.8, 4.2), tools="reset,save")
-    style.control_polygon(q, fig.source("polygon"), legend_label=None)
+    parts.control_polygon(q, fig.source("polygon"), legend_label=None)
     q.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH)
     # the curve is affine in (λ, μ): x = B0 + B1 + μ B2, y = λ B1 + B2 + B3
     b = bernstein.basis_matrix(3, T)
@@ -224,7 +219,7 @@ def classification_figure():
     return fig
 
 
-@register
+@register("S3-subdivision")
 def rational_subdivision_figure(t0: float = 0.5):
     """S3: subdivision and extrapolation of a rational cubic through homogeneous coordinates."""
     n = len(RATIONAL_CUBIC) - 1
@@ -234,7 +229,7 @@ def rational_subdivision_figure(t0: float = 0.5):
         points = np.asarray(points, dtype=float)
         left, right = rational.subdivide(points, weights, t0)
         out = {"points": {"x": points[:, 0], "y": points[:, 1], "w": np.asarray(weights, dtype=float)},
-               "curve": _xy(rational.evaluate(points, weights, T))}
+               "curve": parts.xy(rational.evaluate(points, weights, T))}
         for name, piece in (("left", left), ("right", right)):
             h = piece.homogeneous  # (w_i b_i, w_i): its points are defined even where w_i <= 0
             out[name] = {"x": h[:, 0] / h[:, 2], "y": h[:, 1] / h[:, 2]}
@@ -254,15 +249,12 @@ def rational_subdivision_figure(t0: float = 0.5):
                      "the zero line. A slider moves t0 from −1 to 2, two sliders set the inner weights, "
                      "and the control points can be dragged.")
     p = _plot("subdivision at t₀ — drag the points", (-0.6, 1.6), (-0.6, 1.6), tools="reset,save")
-    p.line("x", "y", source=fig.source("curve"), color="#999999", line_width=4, legend_label="curve on [0, 1]")
+    p.line("x", "y", source=fig.source("curve"), color=style.FADED, line_width=4, legend_label="curve on [0, 1]")
     for name, color in (("left", style.PALETTE["blue"]), ("right", style.PALETTE["orange"])):
         p.line("x", "y", source=fig.source(name), color=color, line_dash="dashed", line_width=1.5,
                legend_label=f"{name} polygon")
         p.scatter("x", "y", source=fig.source(name), color=color, size=7)
-    src = fig.source("points")
-    p.line("x", "y", source=src, color=style.POLYGON, line_width=style.POLYGON_WIDTH)
-    handles = p.scatter("x", "y", source=src, size=style.POINT_SIZE, color=style.POLYGON, fill_color="white",
-                        line_width=2)
+    handles = _draggable_points(p, fig, None)
     style.legend_below(p, ncols=1)
     q = style.new_plot("weights of the two pieces", x_range=(-0.6, 4.0), y_range=(-6, 6), x_label="index i",
                        y_label="w_i")
@@ -270,21 +262,16 @@ def rational_subdivision_figure(t0: float = 0.5):
            legend_label="left piece")
     q.vbar(x="x", top="y", width=0.35, source=fig.source("right weights"), color=style.PALETTE["orange"],
            legend_label="right piece")
-    q.add_layout(Span(location=0, dimension="width", line_color="black"))
+    parts.guide(q, color=style.POLYGON)
     q.legend.location = "top_left"
     basis = bernstein.basis_matrix(n, T)
 
     def piece(k):
-        # the subdivision matrix of the homogeneous points: rational.subdivide of the identity
-        # "points" with unit weights, read from the homogeneous coordinates of each piece
-        def matrix(t0):
-            pieces = rational.subdivide(np.eye(n + 1), np.ones(n + 1), t0)
-            return pieces[k].homogeneous[:, : n + 1]
-        return matrix
+        return lambda t0: parts.homogeneous_matrix_of(lambda b, w: rational.subdivide(b, w, t0)[k], n)
 
-    maps = [LinearMap("curve", c, basis, input=c, weights="w") for c in ("x", "y")]
+    maps = parts.xy_maps("curve", basis, weights="w")
     for k, name in enumerate(("left", "right")):
-        maps += [LinearMap(name, c, piece(k), input=c, weights="w") for c in ("x", "y")]
+        maps += parts.xy_maps(name, piece(k), weights="w")
         maps.append(LinearMap(name + " weights", "y", piece(k), input="w"))
     fig.draggable(p, "points", {"points": ("x", "y"), "weights": "w"}, maps=maps, pinned=(), renderer=handles)
     fig.layout = style.side_by_side(p, q)
@@ -305,7 +292,7 @@ def _parameter_dots(p, fig, source: str, label: str, color, marker: str, size: i
                      fill_color=color if marker == "circle" else "white", line_width=2, legend_label=label)
 
 
-@register
+@register("S3-standard-form")
 def standard_form_figure(w0: float = 2.5, w3: float = 0.5):
     """S3, Štampar Theorem 3.2: any rational cubic and its standard form w̃_0 = w̃_3 = 1."""
     points = RATIONAL_CUBIC
@@ -316,9 +303,9 @@ def standard_form_figure(w0: float = 2.5, w3: float = 0.5):
         w_std = rational.standard_form(points, w)
         rho = (w3 / w0) ** (1 / 3)  # the ρ of the proof: R̃(t) = R(φ(t)), φ = mobius(., ρ)
         text = f"w = ({_numbers(w, 2)})  →  standard form w̃ = ({_numbers(w_std)});  ρ = (w₃/w₀)^(1/3) = {rho:.3f}"
-        return {"polygon": _xy(points), "curve": _xy(rational.evaluate(points, w, T_FRAMES)),
-                "original": _xy(rational.evaluate(points, w, T_DOTS)),
-                "standard": _xy(rational.evaluate(points, w_std, T_DOTS)),
+        return {"polygon": parts.xy(points), "curve": parts.xy(rational.evaluate(points, w, T_FRAMES)),
+                "original": parts.xy(rational.evaluate(points, w, T_DOTS)),
+                "standard": parts.xy(rational.evaluate(points, w_std, T_DOTS)),
                 "phi": {"x": phi_t, "y": rational.mobius(phi_t, rho)},
                 "phi dots": {"x": T_DOTS, "y": rational.mobius(T_DOTS, rho)},
                 "label": {"text": [text]}}
@@ -338,14 +325,14 @@ def standard_form_figure(w0: float = 2.5, w3: float = 0.5):
                      "sliders set the end weights w0 and w3; a line of text gives both weight vectors "
                      "and ρ.")
     p = _plot("one curve, two parametrizations", (-0.15, 1.15), (-0.15, 1.25))
-    style.control_polygon(p, fig.source("polygon"))
+    parts.control_polygon(p, fig.source("polygon"))
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="curve")
     _parameter_dots(p, fig, "original", "R(t), weights w", style.SECOND, "circle")
     _parameter_dots(p, fig, "standard", "R̃(t), weights w̃", style.REFERENCE, "diamond", size=12)
     style.legend_below(p, ncols=2)
     q = style.new_plot("the reparametrization φ", x_range=(-0.03, 1.03), y_range=(-0.03, 1.03),
                        x_label="t (standard form)", y_label="φ(t) (original)")
-    q.line([0, 1], [0, 1], color="#999999", line_dash="dashed")
+    q.line([0, 1], [0, 1], color=style.FADED, line_dash="dashed")
     q.line("x", "y", source=fig.source("phi"), color=style.REFERENCE, line_width=2)
     q.scatter("x", "y", source=fig.source("phi dots"), marker="diamond", size=10, color=style.REFERENCE,
               fill_color="white", line_width=2)
@@ -353,7 +340,7 @@ def standard_form_figure(w0: float = 2.5, w3: float = 0.5):
     return fig
 
 
-@register
+@register("S3-elevation")
 def rational_elevation_figure(r: int = 2):
     """S3: degree elevation of a rational cubic through its homogeneous control points."""
     n = len(RATIONAL_CUBIC) - 1
@@ -366,9 +353,9 @@ def rational_elevation_figure(r: int = 2):
         elevated = rational.elevate(points, weights, r)
         h = elevated.homogeneous  # rows (w_i b_i, w_i) of degree n + r
         return {"points": {"x": points[:, 0], "y": points[:, 1], "w": weights, "s": stations},
-                "curve": _xy(rational.evaluate(points, weights, T)),
+                "curve": parts.xy(rational.evaluate(points, weights, T)),
                 "elevated": {"x": h[:, 0] / h[:, 2], "y": h[:, 1] / h[:, 2]},
-                "elevated curve": _xy(elevated(t_check)),
+                "elevated curve": parts.xy(elevated(t_check)),
                 "elevated weights": {"x": np.arange(n + r + 1) / (n + r), "y": h[:, 2]},
                 "weight function": {"x": T, "y": bernstein.evaluate(weights, T)}}
 
@@ -393,33 +380,28 @@ def rational_elevation_figure(r: int = 2):
     p.line("x", "y", source=fig.source("elevated"), color=style.SECOND, line_width=1.5,
            legend_label="elevated polygon")
     p.scatter("x", "y", source=fig.source("elevated"), color=style.SECOND, size=6)
-    src = fig.source("points")
-    p.line("x", "y", source=src, color=style.POLYGON, line_width=style.POLYGON_WIDTH, legend_label="control polygon")
-    handles = p.scatter("x", "y", source=src, size=style.POINT_SIZE, color=style.POLYGON, fill_color="white",
-                        line_width=2)
+    handles = _draggable_points(p, fig, "control polygon")
     style.legend_below(p, ncols=2)
     q = style.new_plot("weights, drawn at i/(3 + r)", x_range=(-0.05, 1.05), y_range=(0, 4.2), x_label="i/(3 + r)",
                        y_label="weight")
-    q.line("x", "y", source=fig.source("weight function"), color="#999999", line_width=2,
+    q.line("x", "y", source=fig.source("weight function"), color=style.FADED, line_width=2,
            legend_label="ω(t) = Σ w_i B_i³(t)")
     q.segment(x0="x", y0=0, x1="x", y1="y", source=fig.source("elevated weights"), color=style.SECOND, line_width=2)
     q.scatter("x", "y", source=fig.source("elevated weights"), color=style.SECOND, size=7, legend_label="elevated")
-    q.scatter("s", "w", source=src, color=style.POLYGON, fill_color="white", size=10, line_width=2,
+    q.scatter("s", "w", source=fig.source("points"), color=style.POLYGON, fill_color="white", size=10, line_width=2,
               legend_label="w_i")
     style.legend_below(q, ncols=2)
 
     def elevation(r):
-        # the elevation matrix of the homogeneous points: rational.elevate of the identity
-        # "points" with unit weights, read from the homogeneous coordinates
-        return rational.elevate(np.eye(n + 1), np.ones(n + 1), r).homogeneous[:, : n + 1]
+        return parts.homogeneous_matrix_of(lambda b, w: rational.elevate(b, w, r), n)
 
     def elevated_curve(r):
         return bernstein.basis_matrix(n + r, t_check) @ elevation(r)
 
     basis = bernstein.basis_matrix(n, T)
-    maps = [LinearMap("curve", c, basis, input=c, weights="w") for c in ("x", "y")]
-    maps += [LinearMap("elevated", c, elevation, input=c, weights="w") for c in ("x", "y")]
-    maps += [LinearMap("elevated curve", c, elevated_curve, input=c, weights="w") for c in ("x", "y")]
+    maps = parts.xy_maps("curve", basis, weights="w")
+    maps += parts.xy_maps("elevated", elevation, weights="w")
+    maps += parts.xy_maps("elevated curve", elevated_curve, weights="w")
     # the stations i/(3 + r) are the elevation of the stations i/3 (linear precision)
     maps += [LinearMap("elevated weights", "x", elevation, input="s"),
              LinearMap("elevated weights", "y", elevation, input="w"),
@@ -429,7 +411,7 @@ def rational_elevation_figure(r: int = 2):
     return fig
 
 
-@register
+@register("S3.2-equal-ratios")
 def equal_ratios_figure(k: float = 1.0):
     """S3.2, Štampar fig. 18: every Farin ratio times ρ (weights w_i ρ^i): the same curve."""
     points = RATIONAL_CUBIC
@@ -442,12 +424,12 @@ def equal_ratios_figure(k: float = 1.0):
         w_rho = rational.scale_weights(rational.reparametrize(w, 1 / rho), rho ** n)
         text = (f"ρ = {rho:.3f}: weights w_i ρ^i = ({_numbers(w_rho)}), ratios w_(i+1) : w_i = "
                 f"({_numbers(w_rho[1:] / w_rho[:-1])});   standard form ({_numbers(rational.standard_form(points, w_rho))})")
-        return {"polygon": _xy(points), "start curve": _xy(rational.evaluate(points, w, T)),
-                "curve": _xy(rational.evaluate(points, w_rho, T_FRAMES)),
-                "start farin": _xy(rational.farin_points(points, w)),
-                "farin": _xy(rational.farin_points(points, w_rho)),
-                "start dots": _xy(rational.evaluate(points, w, T_DOTS)),
-                "dots": _xy(rational.evaluate(points, w_rho, T_DOTS)),
+        return {"polygon": parts.xy(points), "start curve": parts.xy(rational.evaluate(points, w, T)),
+                "curve": parts.xy(rational.evaluate(points, w_rho, T_FRAMES)),
+                "start farin": parts.xy(rational.farin_points(points, w)),
+                "farin": parts.xy(rational.farin_points(points, w_rho)),
+                "start dots": parts.xy(rational.evaluate(points, w, T_DOTS)),
+                "dots": parts.xy(rational.evaluate(points, w_rho, T_DOTS)),
                 "weights": {"x": np.arange(n + 1), "y": w_rho},
                 "label": {"text": [text]}}
 
@@ -469,11 +451,11 @@ def equal_ratios_figure(k: float = 1.0):
                      "sets log2 of ρ from −2 to 2 (ρ from 1/4 to 4), and a line of text lists the "
                      "weights, their ratios and their standard form.")
     p = _plot("equal ratios on every edge", (-0.15, 1.15), (-0.15, 1.25))
-    style.control_polygon(p, fig.source("polygon"))
-    p.line("x", "y", source=fig.source("start curve"), color="#999999", line_width=7, legend_label="curve, ρ = 1")
+    parts.control_polygon(p, fig.source("polygon"))
+    p.line("x", "y", source=fig.source("start curve"), color=style.FADED, line_width=7, legend_label="curve, ρ = 1")
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=2, line_dash="dashed",
            legend_label="curve, weights w_i ρ^i")
-    p.scatter("x", "y", source=fig.source("start dots"), color="#666666", size=5)
+    p.scatter("x", "y", source=fig.source("start dots"), color=style.FADED_DARK, size=5)
     _parameter_dots(p, fig, "dots", "R(t), t = 0, 0.1, …, 1", style.CURVE, "circle", size=8)
     p.scatter("x", "y", source=fig.source("start farin"), marker="square", size=11, color=style.SECOND,
               fill_color="white", line_width=2, legend_label="Farin points, ρ = 1")
@@ -482,7 +464,7 @@ def equal_ratios_figure(k: float = 1.0):
     style.legend_below(p, ncols=2)
     q = style.new_plot("weights w_i ρ^i (logarithmic axis)", x_range=(-0.4, n + 0.4), y_range=(1e-2, 1e2),
                        x_label="i", y_label="weight", y_axis_type="log")
-    q.line([0, n], [1, 1], color="#999999", line_width=2, line_dash="dashed")
+    q.line([0, n], [1, 1], color=style.FADED, line_width=2, line_dash="dashed")
     q.line("x", "y", source=fig.source("weights"), color=style.SECOND, line_width=1.5)
     q.scatter("x", "y", source=fig.source("weights"), color=style.SECOND, size=9)
     q.xaxis.ticker = list(range(n + 1))
@@ -490,7 +472,7 @@ def equal_ratios_figure(k: float = 1.0):
     return fig
 
 
-@register
+@register("C4.3-gc1-circle")
 def gc1_circle_figure(lam: float = 0.55):
     """C4.3 fig. 4.10: a GC1 'circle' of four cubic quarter arcs, and its radial error."""
 
@@ -504,7 +486,7 @@ def gc1_circle_figure(lam: float = 0.55):
         arcs = circle.gc1_circle(lam)
         polygon = np.vstack(arcs)  # consecutive arcs share an end point: one closed chain
         curve, error = distance_error(lam)
-        return {"curve": _xy(curve), "polygon": _xy(polygon),
+        return {"curve": parts.xy(curve), "polygon": parts.xy(polygon),
                 "label": {"text": [f"λ = {lam:.2f}: max | |P(t)| − 1 | = {error:.5f} "
                                    f"(at λ0 = {circle.LAMBDA0:.5f} it is {best:.5f})"]}}
 
@@ -524,7 +506,7 @@ FARIN_CUBIC = np.array([[0.0, 0.0], [0.3, 1.1], [1.2, 1.5], [1.6, 0.3]])
 FARIN_STOPS = np.arange(1, 240) / 240
 
 
-@register
+@register("S3.2-farin-points")
 def farin_points_figure():
     """S3.2 (Štampar fig. 17): drag the Farin points along the edges; the weights follow."""
     n = len(FARIN_CUBIC) - 1
@@ -533,8 +515,8 @@ def farin_points_figure():
     def compute(points=FARIN_CUBIC, weights=w_start):
         points, weights = np.asarray(points, dtype=float), np.asarray(weights, dtype=float)
         return {"points": {"x": points[:, 0], "y": points[:, 1], "w": weights},
-                "farin": _xy(rational.farin_points(points, weights)),
-                "curve": _xy(rational.evaluate(points, weights, T)),
+                "farin": parts.xy(rational.farin_points(points, weights)),
+                "curve": parts.xy(rational.evaluate(points, weights, T)),
                 "weights": {"x": np.arange(n + 1), "y": weights}}
 
     # every stop of every edge, and the ratio w_(i+1) / w_i it stands for, both from cagd
@@ -551,9 +533,8 @@ def farin_points_figure():
                      "three square handles on the edges, which can be dragged along their edges; right: "
                      "a bar chart of the four weights on a logarithmic axis.")
     p = _plot("drag the Farin points along the edges", (-0.3, 1.9), (-0.3, 1.8), tools="reset,save")
-    src = fig.source("points")
-    p.line("x", "y", source=src, color=style.POLYGON, line_width=style.POLYGON_WIDTH, legend_label="control polygon")
-    p.scatter("x", "y", source=src, color=style.POLYGON, size=7)
+    parts.derived_polygon(p, fig.source("points"), style.POLYGON, legend_label="control polygon",
+                          line_width=style.POLYGON_WIDTH)
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH,
            legend_label="rational curve")
     handles = p.scatter("x", "y", source=fig.source("farin"), marker="square", size=style.POINT_SIZE + 2,
@@ -564,7 +545,7 @@ def farin_points_figure():
     q.vbar(x="x", top="y", bottom=1e-3, width=0.5, source=fig.source("weights"), color=style.SECOND)
     q.xaxis.ticker = list(range(n + 1))
     basis = bernstein.basis_matrix(n, T)
-    maps = [LinearMap("curve", c, basis, input=c, weights="w") for c in ("x", "y")]
+    maps = parts.xy_maps("curve", basis, weights="w")
     maps.append(LinearMap("weights", "y", np.eye(n + 1), input="w"))
     fig.draggable(p, "points", {"points": ("x", "y"), "weights": "w"}, maps=maps, pinned=("x", "y"),
                   renderer=handles, handles=Handles("farin", tracks, factors, column="w"))

@@ -22,10 +22,10 @@ import numpy as np
 import pytest
 
 from cagd import rational
-from cagd.plot import chapter4
+from cagd.plot.figures import rational_curves
 
 F = Fraction
-CUBIC = chapter4.RATIONAL_CUBIC
+CUBIC = rational_curves.RATIONAL_CUBIC
 FINE = np.linspace(0.0, 1.0, 4001)
 
 
@@ -54,14 +54,14 @@ def distance_to_curve(samples, points, weights):
 @pytest.mark.parametrize("w0, w3", [(2.5, 0.5), (0.25, 2.5), (1.0, 1.0), (2.0, 0.25), (0.75, 1.5)])
 def test_S3_standard_form_figure_same_point_set_other_parameters(w0, w3):
     # S3, Theorem 3.2: what the figure draws, for some stops of its sliders
-    data = chapter4.standard_form_figure().compute(w0=w0, w3=w3)
+    data = rational_curves.standard_form_figure().compute(w0=w0, w3=w3)
     w = [w0, 1.0, 1.0, w3]
     rho = (w3 / w0) ** (1 / 3)
     w_std = [wi / (w0 ** ((3 - i) / 3) * w3 ** (i / 3)) for i, wi in enumerate(w)]  # the theorem's formula
     assert w_std[0] == pytest.approx(1.0, abs=1e-15) and w_std[3] == pytest.approx(1.0, rel=1e-14)
     original = np.column_stack([data["original"]["x"], data["original"]["y"]])
     standard = np.column_stack([data["standard"]["x"], data["standard"]["y"]])
-    dots = chapter4.T_DOTS
+    dots = rational_curves.T_DOTS
     for t, a, b in zip(dots, original, standard):
         np.testing.assert_allclose(a, quotient(CUBIC, w, t), rtol=0, atol=1e-14)
         # the standard form at t is the original curve at φ(t)
@@ -97,7 +97,7 @@ def test_S3_standard_form_exact_when_the_ratio_is_a_cube():
 @pytest.mark.parametrize("weights", [[1.0, 2.0, 0.5, 1.0], [0.3, 4.0, 0.1, 2.5], [1.0, 1.0, 1.0, 1.0]])
 def test_S3_elevated_curve_is_the_original(r, weights):
     # S3: the elevated rational curve is the original at every t (and the figure draws it)
-    fig = chapter4.rational_elevation_figure()
+    fig = rational_curves.rational_elevation_figure()
     data = fig.compute(r=r, points=CUBIC, weights=weights)
     n = len(CUBIC) - 1
     ex, ey = data["elevated"]["x"], data["elevated"]["y"]
@@ -108,7 +108,7 @@ def test_S3_elevated_curve_is_the_original(r, weights):
         np.testing.assert_allclose(quotient(elevated_points, new_w, t), quotient(CUBIC, weights, t), rtol=0,
                                    atol=1e-13)
     drawn = np.column_stack([data["elevated curve"]["x"], data["elevated curve"]["y"]])
-    expected = np.array([quotient(CUBIC, weights, t) for t in chapter4.T_FRAMES])
+    expected = np.array([quotient(CUBIC, weights, t) for t in rational_curves.T_FRAMES])
     np.testing.assert_allclose(drawn, expected, rtol=0, atol=1e-13)
     # the new weights are convex combinations of the old: positive, between min and max
     assert np.all(new_w > 0) and min(weights) - 1e-14 <= new_w.min() and new_w.max() <= max(weights) + 1e-14
@@ -137,7 +137,7 @@ def test_S3_elevated_weights_approach_the_weight_function():
 @pytest.mark.parametrize("k", [-2.0, -1.0, -0.3, 0.0, 0.5, 1.0, 2.0])
 def test_S3_2_equal_ratios_move_the_farin_points_but_not_the_curve(k):
     # S3.2, fig. 18: weights ρ^i (every ratio w_(i+1) : w_i equal to ρ), as the figure draws them
-    data = chapter4.equal_ratios_figure().compute(k=k)
+    data = rational_curves.equal_ratios_figure().compute(k=k)
     rho = 2.0**k
     w = [rho**i for i in range(4)]
     np.testing.assert_allclose(data["weights"]["y"], w, rtol=1e-14)
@@ -150,7 +150,7 @@ def test_S3_2_equal_ratios_move_the_farin_points_but_not_the_curve(k):
     assert np.all(moved > 1e-2) if k != 0 else np.all(moved < 1e-15)
     # the curve: every point is the equal-weight curve at φ(t) with 1/ρ, so the point set is the same
     drawn = np.column_stack([data["curve"]["x"], data["curve"]["y"]])
-    for t, point in zip(chapter4.T_FRAMES, drawn):
+    for t, point in zip(rational_curves.T_FRAMES, drawn):
         np.testing.assert_allclose(point, quotient(CUBIC, w, t), rtol=0, atol=1e-13)
         np.testing.assert_allclose(point, quotient(CUBIC, [1.0] * 4, mobius(t, 1 / rho)), rtol=0, atol=1e-13)
     dots = np.column_stack([data["dots"]["x"], data["dots"]["y"]])

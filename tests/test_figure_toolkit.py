@@ -19,8 +19,7 @@ import numpy as np
 import pytest
 from bokeh.models import Div
 
-from cagd import bernstein, operator
-from cagd.plot import REGISTRY, Choice, Figure, Handles, Slider, chapter2
+from cagd.plot import REGISTRY, Choice, ColumnSlider, Figure, Handles, Slider, live, static
 from figure_data import assert_same_columns
 
 FIGURE_IDS = sorted(REGISTRY)
@@ -31,7 +30,7 @@ def assert_data_equal(actual: dict, expected: dict):
     assert_same_columns(actual, expected)
 
 
-def test_chapter2_figures_are_registered():
+def test_figures_of_bernstein_page_are_registered():
     assert {"S2.1-basis", "S2.1-partition", "C2.2-quartic", "C2.4-hermite-basis", "C2.4-hermite",
             "C2.E1-convexity", "C2.5-elevation", "C2.T2.3-positivity", "C2.6-approximation",
             "C2.T2.5-convex", "C2.T2.6-kosmak", "C2.T2.7-iterates"} <= set(REGISTRY)
@@ -40,7 +39,7 @@ def test_chapter2_figures_are_registered():
 @pytest.mark.parametrize("fid", FIGURE_IDS)
 def test_static_html_is_self_contained(fid, monkeypatch):
     fig = REGISTRY[fid]()
-    html = fig.static_html()
+    html = static.html(fig)
     assert f'id="fig-{fid}"' in html
     assert "<figcaption>" in html and escape(fig.caption) in html and escape(fig.alt) in html
     assert 'class="cagd-alt"' in html and len(fig.alt) > 40
@@ -154,7 +153,9 @@ def test_slider_with_an_extra_stop_reaches_it():  # λ0 = 4(√2 − 1)/3 betwee
     with pytest.raises(ValueError, match="strictly between start and end"):
         Slider("lam", "λ", 0, 3, 1 / 30, 0.5, extra=(3.0,))
     with pytest.raises(ValueError, match="takes no extra stops"):
-        Slider("w", "w", 0.1, 5, 0.1, 1, bind=("w", 1), extra=(0.55,))
+        ColumnSlider("w", "w", 0.1, 5, 0.1, 1, extra=(0.55,), column="w", index=1)
+    with pytest.raises(ValueError, match="needs the column and the index"):
+        ColumnSlider("w", "w", 0.1, 5, 0.1, 1)
 
 
 def test_slider_with_extra_stops_in_both_modes():
@@ -162,15 +163,15 @@ def test_slider_with_extra_stops_in_both_modes():
     selection slider over the values themselves; compute gets the value either way."""
     s = Slider("lam", "λ", 0, 1, 0.5, 0.3, extra=(0.3,))
     fig = Figure("x", lambda lam: {"label": {"text": [f"{lam}"]}}, [s], caption="c", alt="a")
-    bokeh_slider, = fig._bokeh_controls()
+    bokeh_slider = s.bokeh_widget("x/control/lam")
     assert (bokeh_slider.start, bokeh_slider.end, bokeh_slider.step, bokeh_slider.value) == (0, 3, 1, 1)
     assert list(bokeh_slider.format.args["values"]) == [0.0, 0.3, 0.5, 1.0]
     fig.layout = fig.with_readout("label", Div())
-    box = fig.live()
+    box = live.widget(fig)
     widget = box.cagd_controls["lam"]
     assert widget.value == 0.3 and [v for _, v in widget.options] == [0.0, 0.3, 0.5, 1.0]
     widget.value = 0.5
-    assert fig.sources["label"].data["text"] == ["0.5"]
+    assert box.cagd_sources["label"].data["text"] == ["0.5"]
 
 
 # -- live mode ----------------------------------------------------------------------------
@@ -178,86 +179,120 @@ def test_slider_with_extra_stops_in_both_modes():
 @pytest.mark.parametrize("fid", [f for f in FIGURE_IDS if REGISTRY[f]().controls])
 def test_live_widgets_put_cagd_values_into_the_sources(fid):
     fig = REGISTRY[fid]()
-    box = fig.live()
+    box = live.widget(fig)
+    shown = box.cagd_sources
     for control in fig.controls:
         widget = box.cagd_controls[control.name]
         other = control.grid[-1] if widget.value != control.grid[-1] else control.grid[0]
         widget.value = other  # as the reader would, but from Python
         values = {c.name: box.cagd_controls[c.name].value for c in fig.frame_controls}
-        if fig.drag is not None:  # sliders bound to a point's column (weights) act through it
-            values.update(fig.drag_values(fig.sources[fig.drag.points].data))
-            for c in fig.controls:
-                if getattr(c, "bind", None) is not None:
-                    column, index = c.bind
-                    assert fig.sources[fig.drag.points].data[column][index] == box.cagd_controls[c.name].value
+        if fig.drag is not None:  # column sliders (weights) act through the points' column
+            values.update(fig.drag_values(shown[fig.drag.points].data))
+            for c in fig.column_sliders:
+                assert shown[fig.drag.points].data[c.column][c.index] == box.cagd_controls[c.name].value
         expected = fig.compute(**values)
-        for name, source in fig.sources.items():
+        for name, source in shown.items():
             assert_data_equal(dict(source.data), expected[name])
-
-
-def test_live_convexity_figure_holds_cagd_values():  # C2.E1
-    fig = chapter2.convexity_figure()
-    box = fig.live()
-    box.cagd_controls["eps"].value = -1.5
-    np.testing.assert_allclose(fig.sources["curve"].data["y"],
-                               bernstein.evaluate([1, 0, -1.5, 0, 1], chapter2.T), rtol=1e-14)
-    assert "NOT convex" in fig.sources["verdict"].data["text"][0]
-    box.cagd_controls["eps"].value = 0.5  # a live value need not lie on the static grid
-    assert "p is convex" in fig.sources["verdict"].data["text"][0]
-
-
-# -- what the figures show (checked independently) ----------------------------------------
-
-def test_partition_figure_top_is_one():  # S2.1 partition of unity
-    fig = chapter2.partition_figure()
-    for n in (0, 1, 5, 12):
-        np.testing.assert_allclose(fig.compute(n=n)["total"]["y"], 1.0, atol=1e-14)
-
-
-@pytest.mark.parametrize("eps", [-2.0, -1.05, -1.0, 0.0, 0.5, 1.0, 1.05, 2.0])
-def test_convexity_verdict_matches_example_C2_E1(eps):  # C2.E1: convex iff |eps| <= 1
-    text = chapter2.convexity_figure().compute(eps=eps)["verdict"]["text"][0]
-    fine = np.linspace(0, 1, 4001)
-    second = bernstein.evaluate(bernstein.derivative([1, 0, eps, 0, 1], 2), fine)
-    assert ("p is convex" in text) == (abs(eps) <= 1) == bool(second.min() >= -1e-12)
-
-
-def test_elevation_figure_keeps_the_polynomial():  # C2.5
-    fig = chapter2.elevation_figure()
-    for r in (0, 1, 10, 40):
-        polygon = fig.compute(r=r)["elevated"]
-        a = polygon["y"]
-        np.testing.assert_allclose(bernstein.evaluate(a, chapter2.T),
-                                   bernstein.evaluate(chapter2.ELEVATION_CUBIC, chapter2.T), atol=1e-13)
-
-
-def test_approximation_figure_error_for_x_squared():  # C2.7: B^n(x^2) - x^2 = x(1-x)/n
-    fig = chapter2.approximation_figure()
-    for n in (1, 5, 25):
-        error = fig.compute(f="x²", n=n)["error"]["y"]
-        np.testing.assert_allclose(-error, chapter2.T * (1 - chapter2.T) / n, atol=1e-14)
-
-
-def test_kelisky_rivlin_figure_limit_is_the_chord():  # C2.T2.7
-    data = chapter2.kelisky_rivlin_figure().compute(n="6", k=1)
-    f = chapter2._wiggle
-    chord = f(0) + (f(1) - f(0)) * chapter2.T
-    np.testing.assert_allclose(data["limit"]["y"], chord, atol=1e-14)
-    np.testing.assert_allclose(data["iterate"]["y"], operator.bernstein_polynomial(f, 6, chapter2.T), atol=1e-14)
+    # the figure itself is untouched: its own sources still hold the initial values
+    initial = fig.compute(**fig.initial_values())
+    for name, source in fig.sources.items():
+        assert_data_equal(dict(source.data), initial[name])
 
 
 @pytest.mark.parametrize("fid", [f for f in FIGURE_IDS if REGISTRY[f]().controls and REGISTRY[f]().drag is None])
 def test_packed_frames_hold_every_frame(fid):
     """The page keeps equal-length numeric columns of all frames in one float32 array (row k =
     frame k) and the rest in lists: reading row k back gives frame k's data, to float32."""
-    from cagd.plot.figure import _changing_columns, _pack_frames
-
     fig = REGISTRY[fid]()
     frames = fig.frames()
-    packed, listed = _pack_frames(_changing_columns(frames, list(fig.sources)))
+    packed, listed = static.pack_frames(static.changing_columns(frames, list(fig.sources)))
     assert all(a.dtype == np.float32 and a.size == len(frames) * n for _, _, a, n in packed)
     for k in sorted({0, len(frames) // 2, len(frames) - 1}):
         for name, column, stacked, n in packed:
             np.testing.assert_allclose(stacked[k * n:(k + 1) * n], frames[k][name][column], rtol=1e-6, atol=1e-6)
         for name, column, values in listed:
             assert_same_columns({column: values[k]}, {column: frames[k][name][column]}, rtol=1e-6, atol=1e-6)
+
+
+# -- registration and repeatable rendering ------------------------------------------------
+
+@pytest.mark.parametrize("fid", FIGURE_IDS)
+def test_registered_id_is_the_id_the_builder_builds(fid):
+    assert REGISTRY[fid]().id == fid
+
+
+def _canonical(page: str) -> str:
+    """A page with Bokeh's generated ids (model ids p1234, document and element uuids)
+    renamed in order of first appearance, so two renderings can be compared."""
+    names: dict[str, str] = {}
+    pattern = r"\bp\d{4,}\b|[0-9a-f]{8}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{4}-[0-9a-f]{12}"
+    return re.sub(pattern, lambda m: names.setdefault(m.group(0), f"id{len(names)}"), page)
+
+
+@pytest.mark.parametrize("fid", ["C2.2-quartic", "C2.E1-convexity", "C3.T3.1-de-casteljau", "C4.4-weights",
+                                 "S3.2-farin-points", "C4.1-quarter-circle"])
+def test_a_figure_renders_static_live_static_with_the_same_page(fid):
+    """A reader re-running a cell renders one figure again: it must work every time, in
+    either mode, and give the same page; the figure's own models are never changed."""
+    fig = REGISTRY[fid]()
+    before = {name: dict(src.data) for name, src in fig.sources.items()}
+    first = static.html(fig)
+    box = live.widget(fig)
+    for control in fig.controls:  # move every live control: only the rendering's copies change
+        widget = box.cagd_controls[control.name]
+        widget.value = control.grid[-1] if widget.value != control.grid[-1] else control.grid[0]
+    again = static.html(fig)
+    assert _canonical(first) == _canonical(again)
+    assert live.widget(fig) is not box  # a second live rendering works too
+    for name, src in fig.sources.items():
+        assert_data_equal(dict(src.data), before[name])
+
+
+def test_rendering_never_adds_callbacks_to_the_figure():
+    fig = REGISTRY["C3.T3.1-de-casteljau"]()
+    callbacks = {name: dict(src.js_property_callbacks) for name, src in fig.sources.items()}
+    static.html(fig)
+    live.widget(fig)
+    assert {name: dict(src.js_property_callbacks) for name, src in fig.sources.items()} == callbacks
+    assert fig.sources["points"].js_property_callbacks == {}  # the drag is wired on a copy
+
+
+def _drag_callback(box, fig):
+    (callback,) = [cb for cb in box.cagd_sources[fig.drag.points].js_property_callbacks["change:data"]
+                   if "matrix_sets" in cb.args]
+    return callback
+
+
+def test_live_drag_uses_the_matrices_of_the_current_control_values():
+    """In JupyterLab a drag runs the page's own JavaScript; the matrices it multiplies are those
+    of the current t, sent again by Python whenever t moves (any t, not only the page's grid)."""
+    fig = REGISTRY["C3.T3.1-de-casteljau"]()
+    box = live.widget(fig)
+    callback = _drag_callback(box, fig)
+    assert callback.args["controls"] == [] and callback.args["grids"] == []
+    box.cagd_controls["t"].value = 0.4137  # off the static grid
+    expected, _ = fig.matrix_sets({"t": 0.4137})
+    got = callback.args["matrix_sets"]
+    assert len(got) == len(expected)
+    for got_set, expected_set in zip(got, expected):
+        assert len(got_set) == len(expected_set) == 1  # one frame: the current t
+        np.testing.assert_array_equal(got_set[0][0], expected_set[0][0])
+    # and the matrix is de Casteljau's at that t: level 3 is P(t) = B(t) b
+    from cagd import curves
+    level3 = [m for m in fig.drag.maps if m.target == "level 3"][0]
+    (matrix,) = fig.map_matrices(level3, {"t": 0.4137})
+    np.testing.assert_allclose(matrix @ bezier_points(fig), curves.evaluate(bezier_points(fig), 0.4137)[None, :],
+                               rtol=0, atol=1e-15)
+
+
+def bezier_points(fig):
+    data = fig.sources[fig.drag.points].data
+    return np.column_stack([data["x"], data["y"]])
+
+
+def test_the_browser_code_lives_in_js_files():
+    from cagd.plot import js
+
+    for name in ("frames", "drag", "handles", "column_slider", "readout", "stop_label"):
+        assert "// args:" in js.code(name)  # each file says what the callback receives
+    assert "function frame_index" in js.code("drag") and "function frame_index" in js.code("frames")

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from cagd import curves
-from cagd.plot import chapter3
+from cagd.plot.figures import bezier_curves
 
 FINE = np.linspace(0.0, 1.0, 20001)
 
@@ -55,15 +55,15 @@ def _polygon_is_convex_by_hull(points) -> bool:
 
 
 def _quartic(h):
-    points = chapter3.CONVEX_QUARTIC.copy()
+    points = bezier_curves.CONVEX_QUARTIC.copy()
     points[2, 1] = h
     return points
 
 
-@pytest.mark.parametrize("h", chapter3.curve_convexity_figure().controls[0].grid)
+@pytest.mark.parametrize("h", bezier_curves.curve_convexity_figure().controls[0].grid)
 def test_C3_T3_3_convexity_figure_verdicts_at_every_stop(h):
     # C3.T3.3 (Liu): the figure's text and red dots agree with cagd's curvature, computed here
-    data = chapter3.curve_convexity_figure().compute(h=h)
+    data = bezier_curves.curve_convexity_figure().compute(h=h)
     text = data["verdict"]["text"][0]
     points = _quartic(h)
     polygon = _polygon_is_convex_by_hull(points)
@@ -85,13 +85,13 @@ def test_C3_T3_3_convexity_figure_reaches_the_three_cases():
     # C3.T3.3: the slider shows the theorem (convex polygon => convex curve) and that the converse
     # fails (dented polygon, convex curve), and non-convex curves with inflections
     cases = {}
-    for h in chapter3.curve_convexity_figure().controls[0].grid:
+    for h in bezier_curves.curve_convexity_figure().controls[0].grid:
         points = _quartic(h)
         cases.setdefault((_polygon_is_convex_by_hull(points), _curvature_sign_changes(points)), []).append(h)
     assert set(cases) == {(True, 0), (False, 0), (False, 2), (False, 1)}
     assert min(cases[(True, 0)]) == 0.95 and max(cases[(True, 0)]) == 1.5
     assert min(cases[(False, 0)]) == 0.15 and max(cases[(False, 0)]) == 0.9
-    assert chapter3.curve_convexity_figure().controls[0].value in cases[(True, 0)]  # it opens on the theorem
+    assert bezier_curves.curve_convexity_figure().controls[0].value in cases[(True, 0)]  # it opens on the theorem
 
 
 def _in_triangle(q, a, b, c, tol=1e-12):
@@ -117,7 +117,7 @@ def test_S2_3_union_of_triangles_is_the_convex_hull(count):
         points = rng.normal(size=(count, 2))
         test = rng.uniform(points.min(0) - 0.3, points.max(0) + 0.3, size=(4000, 2))
         union = np.zeros(len(test), dtype=bool)
-        for i, j, k in chapter3._triangles(count - 1):
+        for i, j, k in bezier_curves._triangles(count - 1):
             union |= _in_triangle(test, points[i], points[j], points[k])
         hull = _in_convex_polygon(test, curves.convex_hull(points))
         assert np.array_equal(union, hull)
@@ -128,9 +128,9 @@ def test_S2_3_union_of_triangles_is_the_convex_hull(count):
 def test_S2_3_degree_figures_shade_every_triangle_of_the_points(n):
     # S2.3: "control polygon and convex hull shown": one source per triangle, its vertices the
     # control points i < j < k, also after the points are moved
-    builder = getattr(chapter3, f"degree{n}_figure")
+    builder = getattr(bezier_curves, f"degree{n}_figure")
     fig = builder()
-    moved = chapter3.LOW_DEGREE_POINTS[n] + np.random.default_rng(n).uniform(-0.4, 0.4, (n + 1, 2))
+    moved = bezier_curves.LOW_DEGREE_POINTS[n] + np.random.default_rng(n).uniform(-0.4, 0.4, (n + 1, 2))
     data = fig.compute(points=moved)
     triangles = list(itertools.combinations(range(n + 1), 3))
     assert sorted(k for k in data if k.startswith("hull")) == sorted(f"hull {m}" for m in range(len(triangles)))

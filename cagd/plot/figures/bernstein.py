@@ -9,46 +9,17 @@ from __future__ import annotations
 
 import numpy as np
 from bokeh.layouts import gridplot
-from bokeh.models import Span
 
-from .. import bernstein, operator, positivity
-from . import style
-from .figure import Choice, Figure, LinearMap, Slider, register
+from ... import bernstein, operator, positivity
+from .. import parts, style
+from ..figure import Choice, Figure, LinearMap, Slider, register
 
-#: parameter samples used for drawing curves
-T = np.linspace(0.0, 1.0, 121)
-
-
-def _curve(coefficients, t=T) -> dict:
-    return {"x": t, "y": bernstein.evaluate(coefficients, t)}
-
-
-def _polygon(coefficients) -> dict:
-    vertices = bernstein.control_polygon(coefficients)
-    return {"x": vertices[:, 0], "y": vertices[:, 1]}
-
-
-def _label(text: str) -> dict:
-    """A line of text shown above the plots (see Figure.with_readout)."""
-    return {"text": [text]}
-
-
-def _draw_polygon(p, source, color=style.POLYGON, legend=None, points=True, dash="solid"):
-    kwargs = {"legend_label": legend} if legend else {}
-    p.line("x", "y", source=source, color=color, line_width=style.POLYGON_WIDTH, line_dash=dash, **kwargs)
-    if points:
-        return p.scatter("x", "y", source=source, size=style.POINT_SIZE * 0.7, color=color,
-                         fill_color="white", line_width=2)
-    return None
-
-
-def _zero_line(p):
-    p.add_layout(Span(location=0, dimension="width", line_color="#888888", line_width=1))
+T = parts.T
 
 
 # -- S2.1 / C2.1 -------------------------------------------------------------------------
 
-@register
+@register("S2.1-basis")
 def basis_figure(n: int = 3):
     """S2.1, C2.1: the n + 1 Bernstein basis polynomials of degree n."""
 
@@ -71,7 +42,7 @@ def basis_figure(n: int = 3):
     return fig
 
 
-@register
+@register("S2.1-partition")
 def partition_figure(n: int = 3):
     """S2.1 fig. 2, C2.1: partition of unity as a stacked area chart."""
 
@@ -106,7 +77,7 @@ def partition_figure(n: int = 3):
 QUARTIC = np.array([0.1, 0.9, -0.4, 0.8, 0.3])
 
 
-@register
+@register("C2.2-quartic")
 def quartic_figure(a=QUARTIC):
     """C2.2 fig. 2.1, C2.3: drag the coefficients; the quartic and its derivative follow."""
     a0 = np.asarray(a, dtype=float)
@@ -116,9 +87,9 @@ def quartic_figure(a=QUARTIC):
         d = bernstein.derivative(a)
         return {
             "points": {"x": np.linspace(0, 1, n + 1), "y": np.asarray(a, dtype=float)},
-            "curve": _curve(a),
-            "dpoints": _polygon(d),
-            "dcurve": _curve(d),
+            "curve": parts.graph(a),
+            "dpoints": parts.polygon(d),
+            "dcurve": parts.graph(d),
         }
 
     fig = Figure("C2.2-quartic", compute,
@@ -131,15 +102,14 @@ def quartic_figure(a=QUARTIC):
     p = style.new_plot("p = (a_0, ..., a_4) — drag the points", y_range=(-1.5, 1.5), y_label="p(t)",
                        tools="reset,save")
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="p")
-    handles = _draw_polygon(p, fig.source("points"), legend="control polygon")
+    handles = parts.control_polygon(p, fig.source("points"), draggable=True)
     style.legend_below(p)
-    _zero_line(p)
+    parts.guide(p)
     q = style.new_plot("p′ and its control polygon", y_range=(-8, 8), y_label="p′(t)", tools="reset,save")
     q.line("x", "y", source=fig.source("dcurve"), color=style.SECOND, line_width=style.CURVE_WIDTH)
-    _draw_polygon(q, fig.source("dpoints"), color=style.SECOND)
-    _zero_line(q)
-    identity = np.eye(n + 1)
-    diff = bernstein.derivative(identity)  # (n, n+1): the matrix of a -> coefficients of p'
+    parts.control_polygon(q, fig.source("dpoints"), color=style.SECOND, legend_label=None)
+    parts.guide(q)
+    diff = parts.matrix_of(bernstein.derivative, n)  # (n, n+1): a -> the coefficients of p'
     fig.draggable(p, "points", {"a": "y"}, renderer=handles, maps=[
         LinearMap("curve", "y", bernstein.basis_matrix(n, T)),
         LinearMap("dpoints", "y", diff),
@@ -151,7 +121,7 @@ def quartic_figure(a=QUARTIC):
 
 # -- C2.4: cubic Hermite basis -------------------------------------------------------------
 
-@register
+@register("C2.4-hermite-basis")
 def hermite_basis_figure():
     """C2.4 fig. 2.3: F0, F1, G0, G1 with the control polygons that define them."""
     names = ["F0", "F1", "G0", "G1"]
@@ -160,8 +130,8 @@ def hermite_basis_figure():
         out = {}
         for name in names:
             a = bernstein.HERMITE_BASIS[name].astype(float)
-            out[name] = _curve(a)
-            out[name + " polygon"] = _polygon(a)
+            out[name] = parts.graph(a)
+            out[name + " polygon"] = parts.polygon(a)
         return out
 
     fig = Figure("C2.4-hermite-basis", compute,
@@ -176,8 +146,8 @@ def hermite_basis_figure():
         p = style.new_plot(name, y_range=(-0.45, 1.15) if name[0] == "G" else (-0.1, 1.15), height=220,
                            tools="save")
         p.line("x", "y", source=fig.source(name), color=style.series_color(i), line_width=style.CURVE_WIDTH)
-        _draw_polygon(p, fig.source(name + " polygon"))
-        _zero_line(p)
+        parts.control_polygon(p, fig.source(name + " polygon"), legend_label=None)
+        parts.guide(p)
         plots.append(p)
     fig.layout = gridplot(plots, ncols=2, sizing_mode="stretch_width", toolbar_location=None)
     return fig
@@ -186,7 +156,7 @@ def hermite_basis_figure():
 HERMITE_CUBIC = np.array([0.2, 0.9, 0.1, 0.6])
 
 
-@register
+@register("C2.4-hermite")
 def hermite_figure(a=HERMITE_CUBIC):
     """C2.4: a cubic is p(0) F0 + p(1) F1 + p'(0) G0 + p'(1) G1; drag its polygon."""
     a0 = np.asarray(a, dtype=float)
@@ -199,7 +169,7 @@ def hermite_figure(a=HERMITE_CUBIC):
         a = np.asarray(a, dtype=float)
         d = bernstein.derivative(a)
         hermite = {"F0": a[0], "F1": a[3], "G0": d[0], "G1": d[-1]}
-        out = {"points": {"x": np.linspace(0, 1, 4), "y": a}, "curve": _curve(a)}
+        out = {"points": {"x": np.linspace(0, 1, 4), "y": a}, "curve": parts.graph(a)}
         for k, weight in hermite.items():
             out[k] = {"x": T, "y": weight * basis_values[k]}
         return out
@@ -218,7 +188,7 @@ def hermite_figure(a=HERMITE_CUBIC):
         p.line("x", "y", source=fig.source(k), color=style.series_color(i + 1), line_width=1.5,
                line_dash="dashed", legend_label=term)
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="p")
-    handles = _draw_polygon(p, fig.source("points"))
+    handles = parts.control_polygon(p, fig.source("points"), legend_label=None, draggable=True)
     style.legend_below(p)
     maps = [LinearMap("curve", "y", bernstein.basis_matrix(3, T))]
     maps += [LinearMap(k, "y", np.outer(basis_values[k], data_rows[k])) for k in data_rows]
@@ -229,7 +199,7 @@ def hermite_figure(a=HERMITE_CUBIC):
 
 # -- C2.E1: convexity of (1, 0, eps, 0, 1) -------------------------------------------------
 
-@register
+@register("C2.E1-convexity")
 def convexity_figure(eps: float = 1.0):
     """C2.E1 fig. 2.4: p = (1, 0, ε, 0, 1) is convex iff |ε| <= 1, even with a W-shaped polygon."""
 
@@ -240,8 +210,8 @@ def convexity_figure(eps: float = 1.0):
         polygon_convex = bool(np.all(bernstein.differences(a, 2) >= 0))
         verdict = (f"ε = {eps:g}: p is {'convex' if convex else 'NOT convex'}; "
                    f"polygon {'convex' if polygon_convex else 'not convex'}")
-        return {"curve": _curve(a), "polygon": _polygon(a), "second": _curve(second),
-                "second polygon": _polygon(second), "verdict": _label(verdict)}
+        return {"curve": parts.graph(a), "polygon": parts.polygon(a), "second": parts.graph(second),
+                "second polygon": parts.polygon(second), "verdict": parts.text(verdict)}
 
     fig = Figure("C2.E1-convexity", compute, [Slider("eps", "ε", -2, 2, 0.05, eps)],
                  caption="The quartic p = (1, 0, ε, 0, 1) and its second derivative "
@@ -252,12 +222,12 @@ def convexity_figure(eps: float = 1.0):
                      "text says whether p and its polygon are convex.")
     p = style.new_plot("p = (1, 0, ε, 0, 1)", y_range=(-2.2, 3.0), y_label="p(t)")
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH)
-    _draw_polygon(p, fig.source("polygon"))
-    _zero_line(p)
+    parts.control_polygon(p, fig.source("polygon"), legend_label=None)
+    parts.guide(p)
     q = style.new_plot("p″ = 12 (1 + ε, −2ε, 1 + ε)", y_range=(-60, 60), y_label="p″(t)")
     q.line("x", "y", source=fig.source("second"), color=style.SECOND, line_width=style.CURVE_WIDTH)
-    _draw_polygon(q, fig.source("second polygon"), color=style.SECOND)
-    _zero_line(q)
+    parts.control_polygon(q, fig.source("second polygon"), color=style.SECOND, legend_label=None)
+    parts.guide(q)
     fig.layout = fig.with_readout("verdict", style.side_by_side(p, q))
     return fig
 
@@ -274,7 +244,7 @@ def _polygon_distance(a) -> float:
     return float(np.max(np.abs(np.interp(fine, vertices[:, 0], vertices[:, 1]) - bernstein.evaluate(a, fine))))
 
 
-@register
+@register("C2.5-elevation")
 def elevation_figure(r: int = 1):
     """C2.5 fig. 2.5, C2.T2.2: polygons elevated r times converge to the polynomial."""
 
@@ -282,7 +252,7 @@ def elevation_figure(r: int = 1):
         elevated = bernstein.elevate(ELEVATION_CUBIC, r)
         text = (f"degree {3 + r}: distance polygon–curve = {_polygon_distance(elevated):.4f} "
                 f"(degree 3: {_polygon_distance(ELEVATION_CUBIC):.4f})")
-        return {"elevated": _polygon(elevated), "label": _label(text)}
+        return {"elevated": parts.polygon(elevated), "label": parts.text(text)}
 
     fig = Figure("C2.5-elevation", compute, [Slider("r", "elevations r", 0, 40, 1, r)],
                  caption="Degree elevation: the cubic (0, 1, −0.6, 0.8) written with degree 3 + r. "
@@ -295,9 +265,9 @@ def elevation_figure(r: int = 1):
     p.line("x", "y", source=fig.source("elevated"), color=style.SECOND, line_width=style.POLYGON_WIDTH,
            legend_label="elevated polygon")
     p.scatter("x", "y", source=fig.source("elevated"), color=style.SECOND, size=6)
-    original = _polygon(ELEVATION_CUBIC)
-    p.line(original["x"], original["y"], color="#999999", line_dash="dashed", legend_label="degree 3 polygon")
-    curve = _curve(ELEVATION_CUBIC)
+    original = parts.polygon(ELEVATION_CUBIC)
+    p.line(original["x"], original["y"], color=style.FADED, line_dash="dashed", legend_label="degree 3 polygon")
+    curve = parts.graph(ELEVATION_CUBIC)
     p.line(curve["x"], curve["y"], color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="p")
     p.legend.location = "bottom_right"
     fig.layout = fig.with_readout("label", p)
@@ -313,7 +283,7 @@ POSITIVITY_EXAMPLES = {
 }
 
 
-@register
+@register("C2.T2.3-positivity")
 def positivity_figure(r: int = 0):
     """C2.T2.3: a strictly positive p has an all-positive elevated polygon; (1, -1, 1) never does."""
 
@@ -323,7 +293,7 @@ def positivity_figure(r: int = 0):
         low = float(elevated.min())
         text = (f"degree {len(a) - 1 + r}: smallest coefficient {low:+.4f} — "
                 + ("all > 0: p > 0 is certified" if low > 0 else "some ≤ 0: no certificate yet"))
-        return {"curve": _curve(a), "elevated": _polygon(elevated), "label": _label(text)}
+        return {"curve": parts.graph(a), "elevated": parts.polygon(elevated), "label": parts.text(text)}
 
     controls = [Choice("example", "polynomial", list(POSITIVITY_EXAMPLES)),
                 Slider("r", "elevations r", 0, 60, 1, r)]
@@ -340,7 +310,7 @@ def positivity_figure(r: int = 0):
     p.line("x", "y", source=fig.source("elevated"), color=style.SECOND, line_width=style.POLYGON_WIDTH,
            legend_label="elevated polygon")
     p.scatter("x", "y", source=fig.source("elevated"), color=style.SECOND, size=6)
-    _zero_line(p)
+    parts.guide(p)
     p.legend.location = "bottom_right"
     fig.layout = fig.with_readout("label", p)
     return fig
@@ -356,7 +326,7 @@ APPROXIMATED = {
 }
 
 
-@register
+@register("C2.6-approximation")
 def approximation_figure(n: int = 5):
     """C2.6, C2.7: B^n f with its control polygon (i/n, f(i/n)) and the error f - B^n f."""
 
@@ -365,8 +335,8 @@ def approximation_figure(n: int = 5):
         a = operator.coefficients(g, n)
         error = g(T) - bernstein.evaluate(a, T)
         text = f"n = {n}: max |f − Bⁿf| = {np.max(np.abs(error)):.4f}"
-        return {"f": {"x": T, "y": g(T)}, "approx": _curve(a), "polygon": _polygon(a),
-                "error": {"x": T, "y": error}, "label": _label(text)}
+        return {"f": {"x": T, "y": g(T)}, "approx": parts.graph(a), "polygon": parts.polygon(a),
+                "error": {"x": T, "y": error}, "label": parts.text(text)}
 
     controls = [Choice("f", "function f", list(APPROXIMATED)), Slider("n", "degree n", 1, 40, 1, n)]
     fig = Figure("C2.6-approximation", compute, controls,
@@ -379,11 +349,11 @@ def approximation_figure(n: int = 5):
     p = style.new_plot("f and Bⁿf", y_range=(-1.3, 1.5), y_label="y", x_label="x")
     p.line("x", "y", source=fig.source("f"), color=style.REFERENCE, line_width=2, legend_label="f")
     p.line("x", "y", source=fig.source("approx"), color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="Bⁿf")
-    _draw_polygon(p, fig.source("polygon"), legend="(i/n, f(i/n))")
+    parts.control_polygon(p, fig.source("polygon"), legend_label="(i/n, f(i/n))")
     p.legend.location = "bottom_right"
     q = style.new_plot("error f − Bⁿf", y_label="error", x_label="x", y_range=(-0.6, 0.6))
     q.line("x", "y", source=fig.source("error"), color=style.SECOND, line_width=2)
-    _zero_line(q)
+    parts.guide(q)
     fig.layout = fig.with_readout("label", style.side_by_side(p, q))
     return fig
 
@@ -397,7 +367,7 @@ SHAPED = {
 }
 
 
-@register
+@register("C2.T2.5-convex")
 def convex_function_figure(n: int = 3):
     """C2.T2.4, C2.T2.5: B^n f >= B^(n+1) f >= f for convex f; monotone f gives monotone B^n f."""
 
@@ -408,9 +378,9 @@ def convex_function_figure(n: int = 3):
         gap_values = bernstein.evaluate(gap, T)
         slope_min = float(np.min(bernstein.evaluate(bernstein.derivative(a_n), T)))
         text = (f"min (Bⁿf − Bⁿ⁺¹f) = {gap_values.min():+.5f};  min (Bⁿf)′ = {slope_min:+.3f}")
-        return {"f": {"x": T, "y": g(T)}, "bn": _curve(a_n), "bnext": _curve(a_next),
-                "gap": {"x": T, "y": gap_values}, "gap polygon": _polygon(gap),
-                "label": _label(text)}
+        return {"f": {"x": T, "y": g(T)}, "bn": parts.graph(a_n), "bnext": parts.graph(a_next),
+                "gap": {"x": T, "y": gap_values}, "gap polygon": parts.polygon(gap),
+                "label": parts.text(text)}
 
     controls = [Choice("f", "function f", list(SHAPED)), Slider("n", "degree n", 1, 30, 1, n)]
     fig = Figure("C2.T2.5-convex", compute, controls,
@@ -429,8 +399,8 @@ def convex_function_figure(n: int = 3):
     p.legend.location = "top_center"
     q = style.new_plot("Bⁿf − Bⁿ⁺¹f", y_label="difference", x_label="x", y_range=(-0.03, 0.06))
     q.line("x", "y", source=fig.source("gap"), color=style.CURVE, line_width=style.CURVE_WIDTH)
-    _draw_polygon(q, fig.source("gap polygon"))
-    _zero_line(q)
+    parts.control_polygon(q, fig.source("gap polygon"), legend_label=None)
+    parts.guide(q)
     fig.layout = fig.with_readout("label", style.side_by_side(p, q))
     return fig
 
@@ -444,7 +414,7 @@ KOSMAK = {  # f and x(1 - x) f''(x)
 }
 
 
-@register
+@register("C2.T2.6-kosmak")
 def kosmak_figure(n: int = 2):
     """C2.T2.6: 2n^2 (B^n - B^(n+1)) f tends to x(1 - x) f''."""
 
@@ -454,7 +424,7 @@ def kosmak_figure(n: int = 2):
         values = bernstein.evaluate(k, T)
         text = f"n = {n}: max distance to the limit = {np.max(np.abs(values - limit(T))):.4f}"
         return {"kosmak": {"x": T, "y": values}, "limit": {"x": T, "y": limit(T)},
-                "label": _label(text)}
+                "label": parts.text(text)}
 
     controls = [Choice("f", "function f", list(KOSMAK)), Slider("n", "degree n", 1, 40, 1, n)]
     fig = Figure("C2.T2.6-kosmak", compute, controls,
@@ -467,7 +437,7 @@ def kosmak_figure(n: int = 2):
     p.line("x", "y", source=fig.source("limit"), color=style.REFERENCE, line_width=2, legend_label="x(1 − x)f″")
     p.line("x", "y", source=fig.source("kosmak"), color=style.CURVE, line_width=style.CURVE_WIDTH,
            legend_label="2n²(Bⁿ − Bⁿ⁺¹)f")
-    _zero_line(p)
+    parts.guide(p)
     p.legend.location = "bottom_right"
     fig.layout = fig.with_readout("label", p)
     return fig
@@ -479,7 +449,7 @@ def _wiggle(x):
     return 0.3 + 0.4 * x + 0.35 * np.sin(3 * np.pi * x)
 
 
-@register
+@register("C2.T2.7-iterates")
 def kelisky_rivlin_figure(k: int = 1):
     """C2.T2.7: (B^n)^k f tends to the chord f(0) + (f(1) - f(0)) x as k grows."""
 
@@ -487,8 +457,8 @@ def kelisky_rivlin_figure(k: int = 1):
         n = int(n)
         a = operator.iterate(_wiggle, n, k)
         limit = operator.kelisky_rivlin_limit(_wiggle, n)
-        return {"iterate": _curve(a), "polygon": _polygon(a), "limit": _curve(limit),
-                "label": _label(f"n = {n}, k = {k}: max distance to the chord = "
+        return {"iterate": parts.graph(a), "polygon": parts.polygon(a), "limit": parts.graph(limit),
+                "label": parts.text(f"n = {n}, k = {k}: max distance to the chord = "
                                 f"{np.max(np.abs(bernstein.evaluate(a - limit, T))):.4f}")}
 
     controls = [Choice("n", "degree n", ["3", "6", "12"], "6"), Slider("k", "iterations k", 1, 60, 1, k)]
@@ -501,11 +471,11 @@ def kelisky_rivlin_figure(k: int = 1):
                      "the curve flattens onto the chord.")
     p = style.new_plot("(Bⁿ)ᵏf and the chord", y_range=(-0.2, 1.2), y_label="y", x_label="x")
     x = np.linspace(0, 1, 241)
-    p.line(x, _wiggle(x), color="#999999", line_dash="dashed", legend_label="f")
+    p.line(x, _wiggle(x), color=style.FADED, line_dash="dashed", legend_label="f")
     p.line("x", "y", source=fig.source("limit"), color=style.REFERENCE, line_width=2, legend_label="chord")
     p.line("x", "y", source=fig.source("iterate"), color=style.CURVE, line_width=style.CURVE_WIDTH,
            legend_label="(Bⁿ)ᵏf")
-    _draw_polygon(p, fig.source("polygon"))
+    parts.control_polygon(p, fig.source("polygon"), legend_label=None)
     p.legend.location = "bottom_right"
     fig.layout = fig.with_readout("label", p)
     return fig

@@ -1,0 +1,52 @@
+"""The browser side of dragging, wired onto a fresh copy of a figure's models.
+
+Both renderers use these: a drag is handled by the same JavaScript (:mod:`cagd.plot.js`) and
+the same ``cagd`` matrices in the static page and in JupyterLab. The static page sends the
+matrices of every frame of the controls; live mode sends those of the current control values
+and replaces them when a control moves (:mod:`cagd.plot.live`).
+"""
+
+from __future__ import annotations
+
+from bokeh.models import CustomJS
+
+from .figure import Figure
+from .fresh import FreshModels
+from .js import code
+
+__all__ = ["drag", "handles", "column_slider"]
+
+
+def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_sets: list) -> CustomJS:
+    """The callback that recomputes every map's target from the points (js/drag.js).
+
+    ``controls`` are the page's frame-control widgets and ``grids`` their values, which pick
+    the frame of ``matrix_sets`` (:meth:`Figure.matrix_sets`); with one frame, pass none.
+    """
+    sets, which = matrix_sets
+    maps = [[models.sources[m.target], m.column, k, m.input, m.weights] for m, k in zip(fig.drag.maps, which)]
+    callback = CustomJS(args=dict(points=models.sources[fig.drag.points], pinned=fig.drag.pinned, maps=maps,
+                                  matrix_sets=sets, controls=controls, grids=grids),
+                        code=code("drag"))
+    models.sources[fig.drag.points].js_on_change("data", callback)
+    if fig.drag.handles is not None:
+        handles(fig, models)
+    return callback
+
+
+def handles(fig: Figure, models: FreshModels) -> None:
+    """Handles snap to the nearest stop and set a column of the points (js/handles.js)."""
+    h = fig.drag.handles
+    source = models.sources[h.source]
+    source.js_on_change("data", CustomJS(
+        args=dict(handles=source, points=models.sources[fig.drag.points], column=h.column,
+                  tracks_x=list(h.tracks[:, :, 0]), tracks_y=list(h.tracks[:, :, 1]), factors=list(h.factors)),
+        code=code("handles")))
+
+
+def column_slider(fig: Figure, models: FreshModels, control, widget) -> None:
+    """A page slider that sets one entry of the points' column (js/column_slider.js)."""
+    widget.js_on_change("value", CustomJS(
+        args=dict(points=models.sources[fig.drag.points], slider=widget, column=control.column,
+                  index=control.index),
+        code=code("column_slider")))

@@ -1,0 +1,78 @@
+"""A fresh copy of a figure's Bokeh models, for one rendering.
+
+Bokeh lets a model belong to one document only, and a renderer adds widgets and callbacks to
+the models it shows. Copying the whole model graph before each rendering keeps the figure's
+own models untouched, so one figure renders any number of times, static or live, in one
+process (a reader re-running a cell does exactly this), with the same result each time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from bokeh.model import Model
+
+__all__ = ["FreshModels"]
+
+
+class FreshModels:
+    """Copies (with new ids) of every model reachable from a figure's layout and sources.
+
+    ``layout`` and ``sources`` are the copies to render; ``models[original]`` gives the copy
+    of any original model.
+    """
+
+    def __init__(self, fig):
+        if fig.layout is None:
+            raise ValueError(f"figure {fig.id!r} has no layout: set fig.layout before rendering it")
+        originals: dict[str, Model] = {}
+        for root in [fig.layout, *fig.sources.values()]:
+            for model in root.references():
+                originals[model.id] = model
+        self._originals = originals
+        self._copies = {key: type(model)() for key, model in originals.items()}
+        self._filled: set[str] = set()
+        for key in originals:
+            self._fill(key)
+        self.layout = self[fig.layout]
+        self.sources = {name: self[src] for name, src in fig.sources.items()}
+
+    def __getitem__(self, model: Model) -> Model:
+        return self._copies[model.id]
+
+    def _fill(self, key: str) -> None:
+        """Set the copy's properties, after those of the models it refers to: Bokeh checks
+        some references when they are set (a drag tool's renderers must have a glyph)."""
+        if key in self._filled:
+            return
+        self._filled.add(key)  # before the recursion: callbacks and sources refer to each other
+        model = self._originals[key]
+        values = {name: value for name, value in model.properties_with_values(include_defaults=False).items()
+                  if not model.lookup(name).readonly}  # (a source's selection: the copy has its own)
+        for value in values.values():
+            for ref in _models_in(value):
+                self._fill(ref.id)
+        self._copies[key].update(**{name: self._copy(value) for name, value in values.items()})
+
+    def _copy(self, value):
+        """A property value with every model replaced by its copy (containers rebuilt)."""
+        if isinstance(value, Model):
+            return self[value]
+        if isinstance(value, dict):
+            return {key: self._copy(v) for key, v in value.items()}
+        if isinstance(value, (list, tuple)):
+            return type(value)(self._copy(v) for v in value)
+        if isinstance(value, np.ndarray):
+            return value.copy()  # source columns: a live update of one copy never reaches another
+        return value
+
+
+def _models_in(value):
+    """The models a property value refers to directly."""
+    if isinstance(value, Model):
+        yield value
+    elif isinstance(value, dict):
+        for v in value.values():
+            yield from _models_in(v)
+    elif isinstance(value, (list, tuple)):
+        for v in value:
+            yield from _models_in(v)

@@ -1,0 +1,35 @@
+// The dragged points (or a control) changed: snap pinned columns back, then for every map
+//   target[column] = M v + offset, or (M (w v)) / (M w) with weights (a rational map),
+// where M is the cagd matrix of the current frame of the controls and v, w are columns of
+// the points. The same code runs in the static page and in JupyterLab (where Python sends
+// the matrices of the current control values as a single frame).
+// args: points, pinned {column: values}, maps [[target, column, set, input, weights]],
+//       matrix_sets [[[flat matrix, rows, cols, offset], ...per frame]], controls, grids
+const data = points.data;
+let moved = false;
+for (const [col, fixed] of (pinned instanceof Map ? pinned : Object.entries(pinned))) {
+  const current = data[col];
+  for (let i = 0; i < fixed.length; i++) {
+    if (current[i] !== fixed[i]) { current[i] = fixed[i]; moved = true; }
+  }
+}
+const k = frame_index(controls, grids);
+const updates = new Map();
+for (const [target, column, set, input, weights] of maps) {
+  const matrices = matrix_sets[set];
+  const [matrix, rows, cols, offset] = matrices[matrices.length > 1 ? k : 0];
+  const v = data[input], w = weights === null ? null : data[weights];
+  const out = new Float64Array(rows);
+  for (let r = 0; r < rows; r++) {
+    let num = 0, den = 0;
+    for (let c = 0; c < cols; c++) {
+      const m = matrix[r * cols + c];
+      if (w === null) { num += m * v[c]; } else { num += m * w[c] * v[c]; den += m * w[c]; }
+    }
+    out[r] = w === null ? num + offset[r] : num / den;
+  }
+  if (!updates.has(target)) updates.set(target, Object.assign({}, target.data));
+  updates.get(target)[column] = out;
+}
+for (const [target, newdata] of updates) target.data = newdata;
+if (moved) points.change.emit();

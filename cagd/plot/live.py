@@ -1,0 +1,71 @@
+"""The live renderer: a figure in JupyterLab, driven by ipywidgets and Python.
+
+Each control is an ipywidget whose observer calls ``compute`` in Python, so any value (not
+only the static page's grid) can be chosen; the Bokeh layout is shown through
+``jupyter_bokeh.BokehModel``. Dragging stays in the browser, with the same JavaScript and
+``cagd`` matrices as the static page: Python sends the matrices of the current control values
+and sends new ones whenever a control moves. A dragged point reaches Python through
+BokehModel, so the next control change computes with the points where the reader left them.
+"""
+
+from __future__ import annotations
+
+import html
+
+from . import callbacks
+from .figure import Figure, same_data
+from .fresh import FreshModels
+
+__all__ = ["widget"]
+
+
+def widget(fig: Figure):
+    """The figure as an ipywidgets box: controls, the Bokeh plots, errors, the caption.
+
+    The box carries ``cagd_controls`` (control name -> ipywidget), ``cagd_sources`` (source
+    name -> the Bokeh source shown) and ``cagd_figure`` for tests and curious readers.
+    """
+    import ipywidgets as widgets
+    from jupyter_bokeh import BokehModel
+
+    models = FreshModels(fig)
+    sources = models.sources
+    controls = {c.name: c.ipywidget() for c in fig.controls}
+    errors = widgets.Output()  # an exception in compute is shown under the figure
+
+    def frame_values() -> dict:
+        return {c.name: controls[c.name].value for c in fig.frame_controls}
+
+    drag = None
+    if fig.drag is not None:
+        drag = callbacks.drag(fig, models, [], [], fig.matrix_sets(frame_values()))
+    elif fig.column_sliders:
+        raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
+
+    def redraw(_change=None):
+        with errors:
+            errors.clear_output()
+            values = frame_values()
+            if drag is not None:
+                points = sources[fig.drag.points]
+                for c in fig.column_sliders:  # a weight slider sets its entry of the points
+                    entries = list(points.data[c.column])
+                    if entries[c.index] != controls[c.name].value:
+                        entries[c.index] = controls[c.name].value
+                        points.data = dict(points.data, **{c.column: entries})
+                if fig.frame_controls:  # the drag's matrices for the new control values
+                    drag.args = dict(drag.args, matrix_sets=fig.matrix_sets(values)[0])
+                values.update(fig.drag_values(points.data))
+            data = fig.compute(**values)
+            for name, src in sources.items():
+                if not same_data(src.data, data[name]):  # send only what changed
+                    src.data = dict(data[name])
+
+    for w in controls.values():
+        w.observe(redraw, names="value")
+    caption = widgets.HTML(f"<p><b>{html.escape(fig.id)}</b> {html.escape(fig.caption)}</p>")
+    box = widgets.VBox([*controls.values(), BokehModel(models.layout), errors, caption])
+    box.cagd_controls = controls
+    box.cagd_sources = sources
+    box.cagd_figure = fig
+    return box
