@@ -17,6 +17,10 @@ figure for the HTML book (frames, matrices, the JavaScript of :mod:`cagd.plot.js
 a figure: each rendering works on a fresh copy of its Bokeh models
 (:mod:`cagd.plot.fresh`), so a figure renders any number of times, in either mode.
 
+Captions and alt texts are written in the builder, beside the code that draws: they name
+colours, markers and dashes ("the dashed curve", "red dots"), which change together with the
+drawing code and are reviewed with it. A test checks that every figure has both.
+
 Model names carry the figure's ID so the tests can find every control and source on a page:
 ``"<figure id>/<source>"``, ``"<figure id>/control/<name>"``.
 """
