@@ -18,7 +18,9 @@ __all__ = ["drag", "handles", "column_slider"]
 
 
 def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_sets: list) -> CustomJS:
-    """The callback that recomputes every map's target from the points (js/drag.js).
+    """Wire the drag: the callback that recomputes every map's target from the points
+    (js/drag.js), and the handles' snapping if the figure has handles. Returns the callback,
+    which the frame controls' widgets call too (their values pick the matrices).
 
     ``controls`` are the page's frame-control widgets and ``grids`` their values, which pick
     the frame of ``matrix_sets`` (:meth:`Figure.matrix_sets`); with one frame, pass none.
