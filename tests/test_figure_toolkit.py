@@ -258,7 +258,7 @@ def test_rendering_never_adds_callbacks_to_the_figure():
 
 
 def _drag_callback(box, fig):
-    (callback,) = [cb for cb in box.cagd_sources[fig.drag.points].js_property_callbacks["change:data"]
+    (callback,) = [cb for cb in box.cagd_sources[fig.drag.points].js_property_callbacks["change"]
                    if "matrix_sets" in cb.args]
     return callback
 
@@ -296,3 +296,28 @@ def test_the_browser_code_lives_in_js_files():
     for name in ("frames", "drag", "handles", "column_slider", "readout", "stop_label"):
         assert "// args:" in js.code(name)  # each file says what the callback receives
     assert "function frame_index" in js.code("drag") and "function frame_index" in js.code("frames")
+
+
+def test_fresh_copies_models_that_refer_to_each_other():
+    """A callback whose args hold the plot, whose drag tool holds a renderer: a cycle of
+    references, copied whatever the order (values are not re-checked while copying)."""
+    from bokeh.models import CustomJS
+    from bokeh.plotting import figure as bokeh_figure
+
+    from cagd.plot.fresh import FreshModels
+
+    fig = Figure("x", lambda points=np.zeros((2, 2)): {"points": {"x": points[:, 0], "y": points[:, 1]}},
+                 caption="c", alt="a")
+    p = bokeh_figure()
+    renderer = p.scatter("x", "y", source=fig.source("points"))
+    fig.draggable(p, "points", {"points": ("x", "y")}, maps=[], pinned=(), renderer=renderer)
+    fig.sources["points"].js_on_change("data", CustomJS(args=dict(plot=p, renderer=renderer), code=""))
+    fig.layout = p
+    for _ in range(3):
+        models = FreshModels(fig)
+        copy = models.layout
+        assert copy is not p and copy.id != p.id
+        (tool,) = [t for t in copy.toolbar.tools if t.__class__.__name__ == "PointDrawTool"]
+        assert tool.renderers == [models[renderer]] and models[renderer].glyph is not renderer.glyph
+        (callback,) = models.sources["points"].js_property_callbacks["change:data"]
+        assert callback.args["plot"] is copy and callback.args["renderer"] is models[renderer]

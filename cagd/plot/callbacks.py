@@ -30,20 +30,25 @@ def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_s
     callback = CustomJS(args=dict(points=models.sources[fig.drag.points], pinned=fig.drag.pinned, maps=maps,
                                   matrix_sets=sets, controls=controls, grids=grids),
                         code=code("drag"))
-    models.sources[fig.drag.points].js_on_change("data", callback)
+    # "change", not "data": Bokeh's PointDrawTool edits the data in place while the pointer
+    # moves and signals only "change" until it is released; the curve must follow the pointer
+    models.sources[fig.drag.points].js_on_change("change", callback)
     if fig.drag.handles is not None:
         handles(fig, models)
     return callback
 
 
 def handles(fig: Figure, models: FreshModels) -> None:
-    """Handles snap to the nearest stop and set a column of the points (js/handles.js)."""
+    """Handles set a column of the points from their nearest stops while they move, and snap
+    to those stops when released (js/handles.js)."""
     h = fig.drag.handles
     source = models.sources[h.source]
-    source.js_on_change("data", CustomJS(
-        args=dict(handles=source, points=models.sources[fig.drag.points], column=h.column,
-                  tracks_x=list(h.tracks[:, :, 0]), tracks_y=list(h.tracks[:, :, 1]), factors=list(h.factors)),
-        code=code("handles")))
+    args = dict(handles=source, points=models.sources[fig.drag.points], column=h.column,
+                tracks_x=list(h.tracks[:, :, 0]), tracks_y=list(h.tracks[:, :, 1]), factors=list(h.factors))
+    # the drag tool edits the handles in place while the pointer moves ("change") and sets
+    # their data when it is released ("data")
+    source.js_on_change("change", CustomJS(args=dict(args, snap=False), code=code("handles")))
+    source.js_on_change("data", CustomJS(args=dict(args, snap=True), code=code("handles")))
 
 
 def column_slider(fig: Figure, models: FreshModels, control, widget) -> None:

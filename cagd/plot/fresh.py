@@ -9,6 +9,7 @@ process (a reader re-running a cell does exactly this), with the same result eac
 from __future__ import annotations
 
 import numpy as np
+from bokeh.core.property.validation import validate
 from bokeh.model import Model
 
 __all__ = ["FreshModels"]
@@ -28,30 +29,19 @@ class FreshModels:
         for root in [fig.layout, *fig.sources.values()]:
             for model in root.references():
                 originals[model.id] = model
-        self._originals = originals
         self._copies = {key: type(model)() for key, model in originals.items()}
-        self._filled: set[str] = set()
-        for key in originals:
-            self._fill(key)
+        # The values were checked when they were set on the originals; checking them again here
+        # would fail half-way (Bokeh checks that a drag tool's renderers already have a glyph).
+        with validate(False):
+            for key, model in originals.items():
+                values = model.properties_with_values(include_defaults=False)
+                self._copies[key].update(**{name: self._copy(value) for name, value in values.items()
+                                            if not model.lookup(name).readonly})  # (a source's selection)
         self.layout = self[fig.layout]
         self.sources = {name: self[src] for name, src in fig.sources.items()}
 
     def __getitem__(self, model: Model) -> Model:
         return self._copies[model.id]
-
-    def _fill(self, key: str) -> None:
-        """Set the copy's properties, after those of the models it refers to: Bokeh checks
-        some references when they are set (a drag tool's renderers must have a glyph)."""
-        if key in self._filled:
-            return
-        self._filled.add(key)  # before the recursion: callbacks and sources refer to each other
-        model = self._originals[key]
-        values = {name: value for name, value in model.properties_with_values(include_defaults=False).items()
-                  if not model.lookup(name).readonly}  # (a source's selection: the copy has its own)
-        for value in values.values():
-            for ref in _models_in(value):
-                self._fill(ref.id)
-        self._copies[key].update(**{name: self._copy(value) for name, value in values.items()})
 
     def _copy(self, value):
         """A property value with every model replaced by its copy (containers rebuilt)."""
@@ -65,14 +55,3 @@ class FreshModels:
             return value.copy()  # source columns: a live update of one copy never reaches another
         return value
 
-
-def _models_in(value):
-    """The models a property value refers to directly."""
-    if isinstance(value, Model):
-        yield value
-    elif isinstance(value, dict):
-        for v in value.values():
-            yield from _models_in(v)
-    elif isinstance(value, (list, tuple)):
-        for v in value:
-            yield from _models_in(v)

@@ -260,6 +260,13 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                     page.mouse.down()
                     for point in path:
                         page.mouse.move(*point, steps=4)
+                    # while the pointer is still down, the figure already follows it
+                    during = page.evaluate("p => cagdRead(p)", fid)
+                    expected_during = _expected(fig, during)
+                    if fig.drag.handles is not None:  # a handle snaps to its stop only when released
+                        expected_during.pop(fig.drag.handles.source)
+                    assert_same_sources(during["sources"], expected_during, f"{fid} point {index} while dragging",
+                                        rtol=1e-9, atol=1e-12)
                     page.mouse.up()
                     page.wait_for_timeout(150)
                     after = page.evaluate("p => cagdRead(p)", fid)

@@ -1,7 +1,9 @@
-// A handle moved: put every handle on the nearest stop of its track (a selection), then set
-// the points' column to the running product 1, f_0, f_0 f_1, ... of the factors of those
-// stops (a multiplication); the drag callback on the points follows.
-// args: handles, points, column, tracks_x, tracks_y, factors
+// A handle moved: find the nearest stop of every handle's track (a selection) and set the
+// points' column to the running product 1, f_0, f_0 f_1, ... of the factors of those stops (a
+// multiplication); the drag callback on the points follows. With `snap` (when the handle is
+// released) the handles are also put on their stops; while the pointer moves they are left
+// where it puts them, because the drag tool moves them by differences of pointer positions.
+// args: handles, points, column, tracks_x, tracks_y, factors, snap
 const hx = handles.data.x, hy = handles.data.y;
 const x = [], y = [], product = [1];
 let snapped = false;
@@ -16,6 +18,6 @@ for (let i = 0; i < hx.length; i++) {
   snapped = snapped || tx[k] !== hx[i] || ty[k] !== hy[i];
   product.push(product[i] * factors[i][k]);
 }
-if (snapped) handles.data = Object.assign({}, handles.data, {x, y});
+if (snap && snapped) handles.data = Object.assign({}, handles.data, {x, y});
 const old = points.data[column];
 if (product.some((v, i) => v !== old[i])) points.data = Object.assign({}, points.data, {[column]: product});
