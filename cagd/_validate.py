@@ -34,12 +34,43 @@ __all__ = [
     "positive_weights",
     "weights_are_positive",
     "result_size",
+    "work",
+    "positive_number",
+    "flag",
+    "finite_result",
     "power_of_two_scale",
+    "plane_points",
+    "rows",
+    "triangle",
+    "area_coordinates",
+    "bnet",
+    "bnet_degree",
 ]
+
+#: A triangle whose area is at most this times the square of its longest edge is degenerate:
+#: coordinates w.r.t. it would have a condition number above about 1 / TRIANGLE_DEGENERACY.
+TRIANGLE_DEGENERACY = 1e-12
+#: Float area coordinates must sum to 1 within this, relative to max(1, max |u_i|).
+AREA_SUM_TOLERANCE = 1e-9
+
+#: Caps on the work of an algorithm (see :func:`work`): a few seconds at most. Float work
+#: counts elementary operations; exact work counts operations on Python integers (callers
+#: weight an operation on long integers by their length).
+FLOAT_WORK_LIMIT = 4 * 10**8
+EXACT_WORK_LIMIT = 4 * 10**6
+
+
+def _has_bool(value) -> bool:
+    """True when a (nested) list or tuple holds a bool, which numpy would turn into 0 or 1."""
+    if isinstance(value, (bool, np.bool_)):
+        return True
+    return isinstance(value, (list, tuple)) and any(_has_bool(v) for v in value)
 
 
 def finite_array(value, name: str, *, allow_object: bool = False) -> np.ndarray:
     """``value`` as a float array (or an object array of exact numbers), all finite."""
+    if _has_bool(value):
+        raise TypeError(f"{name} must contain real numbers, got booleans")
     try:
         arr = np.asarray(value)
     except Exception as exc:  # ragged lists and the like
@@ -86,7 +117,13 @@ def parameters(value, name: str = "t") -> np.ndarray:
     Exact numbers (a ``Fraction`` t) are accepted and rounded to floats.
     """
     arr = finite_array(value, name, allow_object=True)
-    return arr.astype(float) if arr.dtype == object else arr
+    if arr.dtype != object:
+        return arr
+    try:
+        return arr.astype(float)
+    except OverflowError:  # an exact number beyond the float range
+        raise ValueError(f"{name} must be within the float range (about ±1.8e308); got an exact number "
+                         "beyond it") from None
 
 
 def nonnegative_int(value, name: str) -> int:
@@ -178,9 +215,7 @@ def positive_weights(value, count: int | None = None, name: str = "weights") -> 
     ``count`` is the number of control points the weights belong to (n + 1); ``None`` skips
     the length check (but at least one weight is still required).
     """
-    w = finite_array(value, name, allow_object=True)
-    if w.dtype == object:
-        w = w.astype(float)
+    w = parameters(value, name)  # (exact weights become floats, with a clear error beyond the range)
     if w.ndim != 1:
         raise ValueError(f"{name} must be a 1-D array (w_0, ..., w_n); got an array of shape {w.shape}")
     if w.shape[0] == 0:
@@ -204,6 +239,8 @@ def weights_are_positive(value) -> bool:
     extrapolation.
     """
     try:
+        if _has_bool(value) or np.asarray(value).dtype.kind == "b":  # bool is not a number
+            return False
         w = np.asarray(value, dtype=float)
         return bool(w.ndim == 1 and w.size > 0 and np.all(np.isfinite(w)) and np.all(w > 0))
     except Exception:  # noqa: BLE001 - any junk is simply "not positive weights"
@@ -224,8 +261,51 @@ def result_size(count: int, name: str, *, limit: int = 50_000_000, what: str = "
     return int(count)
 
 
+def work(count: int, name: str, what: str, exact: bool) -> None:
+    """Refuse a computation of more than the work limit before it starts, naming ``name``:
+    a cap on the running time, as :func:`result_size` is a cap on memory."""
+    limit = EXACT_WORK_LIMIT if exact else FLOAT_WORK_LIMIT
+    if count > limit:
+        mode = "exact (Fraction)" if exact else "floating-point"
+        raise ValueError(
+            f"{name} asks for about {count:.3g} {what}, above the limit of {limit:.3g} for "
+            f"{mode} arithmetic (a few seconds); ask for less"
+        )
+
+
+def positive_number(value, name: str, *, exact: bool = False, what: str = ""):
+    """A finite real number > 0 (a length, a speed ratio); ``what`` says what it is."""
+    number = real_number(value, name, exact=exact)
+    if not number > 0:
+        raise ValueError(f"{name} must be > 0{what}, got {value!r}")
+    return number
+
+
+def flag(value, name: str) -> bool:
+    """True or False: a string, a number or None in the place of a flag is a slip."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise TypeError(f"{name} must be True or False, got {value!r}")
+    return bool(value)
+
+
+def finite_result(names: str, compute):
+    """``compute()``, whose arrays (one, or a tuple or list of them) must come out finite.
+
+    Inputs are finite when this runs, so inf or NaN in the result means that it overflowed
+    the float range: a ``ValueError`` naming the inputs, not a ``RuntimeWarning`` and inf.
+    Exact (object) arrays cannot overflow.
+    """
+    with np.errstate(over="ignore", invalid="ignore"):
+        result = compute()
+    for part in result if isinstance(result, (tuple, list)) else (result,):
+        arr = np.asarray(part)
+        if arr.dtype != object and not np.all(np.isfinite(arr)):
+            raise ValueError(f"{names}: the result overflows the float range (values beyond about 1.8e308)")
+    return result
+
+
 def power_of_two_scale(arr: np.ndarray) -> float:
-    """A power of two s with max|arr / s| in [0.5, 1) (1.0 for an all-zero or exact array).
+    """A power of two s with max|arr / s| in [1, 2) (1.0 for an all-zero or exact array).
 
     Scale-invariant questions (is a polygon convex? where are the inflections?) are asked
     of ``arr / s``: dividing by a power of two is exact, and keeps products and squares of
@@ -236,4 +316,123 @@ def power_of_two_scale(arr: np.ndarray) -> float:
     biggest = float(np.max(np.abs(arr)))
     if biggest == 0.0 or not math.isfinite(biggest):
         return 1.0
-    return math.ldexp(1.0, math.frexp(biggest)[1])
+    return math.ldexp(1.0, math.frexp(biggest)[1] - 1)  # 2^(e-1) <= biggest: never overflows
+
+
+# ---------------------------------------------------------------------------------------------
+# Triangles, area coordinates and B-nets (cagd.barycentric, cagd.triangular)
+# ---------------------------------------------------------------------------------------------
+
+
+def _is_exact(a: np.ndarray) -> bool:
+    return a.dtype == object
+
+
+def _cross(a, b):
+    """The z-component of the cross product of plane vectors (..., 2): twice a signed area."""
+    return a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
+
+
+def triangle(value, name: str = "triangle") -> np.ndarray:
+    """Three vertices in the plane, shape (3, 2), not degenerate; Fractions are kept exact."""
+    tri = finite_array(value, name, allow_object=True)
+    if tri.shape != (3, 2):
+        raise ValueError(
+            f"{name} must be the three vertices T1, T2, T3 of a triangle in the plane, shape (3, 2); "
+            f"got an array of shape {tri.shape}"
+        )
+    _check_not_degenerate(tri, name)
+    return tri
+
+
+def _check_not_degenerate(tri: np.ndarray, name: str) -> None:
+    """Refuse a (3, 2) triangle of zero area, or of area tiny for the length of its edges."""
+    if _is_exact(tri):
+        if _cross(tri[1] - tri[0], tri[2] - tri[0]) == 0:
+            raise ValueError(
+                f"{name} is degenerate: its vertices are collinear (zero area), so area "
+                f"coordinates are undefined; got {[[str(x) for x in row] for row in tri]}"
+            )
+        return
+    s = power_of_two_scale(tri)
+    t = tri / s  # exact; products neither overflow nor underflow
+    edges = t[[1, 2, 0]] - t
+    longest2 = float(np.max(np.sum(edges * edges, axis=1)))
+    area2 = abs(float(_cross(t[1] - t[0], t[2] - t[0])))
+    if not area2 > TRIANGLE_DEGENERACY * 2 * longest2:  # also catches longest2 = 0 (one point)
+        ratio = area2 / 2 / longest2 if longest2 > 0 else 0.0
+        raise ValueError(
+            f"{name} is degenerate: its area is {ratio:.3g} times the square of its longest edge "
+            f"(at most {TRIANGLE_DEGENERACY:g} counts as collinear vertices), so area coordinates are "
+            f"undefined or meaningless; got {tri.tolist()}"
+        )
+
+
+def rows(value, name: str, width: int, what: str) -> np.ndarray:
+    """Finite rows of ``width`` numbers in the last axis, shape (..., width); Fractions are kept."""
+    arr = finite_array(value, name, allow_object=True)
+    if arr.ndim == 0 or arr.shape[-1] != width:
+        raise ValueError(
+            f"{name} must be {what}, shape ({width},) for one point or (m, {width}) for m points "
+            f"(any (..., {width})); got an array of shape {arr.shape}"
+        )
+    return arr
+
+
+def plane_points(value, name: str = "points") -> np.ndarray:
+    """Points of the plane, shape (..., 2); Fractions are kept."""
+    return rows(value, name, 2, "points of the plane")
+
+
+def area_coordinates(value, name: str = "u") -> np.ndarray:
+    """Area coordinates, shape (..., 3), each row summing to 1; Fractions are kept exact."""
+    u = rows(value, name, 3, "area coordinates (u1, u2, u3)")
+    c0, c1, c2 = u[..., 0], u[..., 1], u[..., 2]
+    total = np.asarray(c0 + c1 + c2)
+    if _is_exact(u):
+        bad = np.flatnonzero(np.array([s != 1 for s in np.ravel(total)], dtype=bool))
+    else:
+        size = np.maximum(np.maximum(np.abs(c0), np.abs(c1)), np.maximum(np.abs(c2), 1.0))
+        bad = np.flatnonzero(np.ravel(~(np.abs(total - 1.0) <= AREA_SUM_TOLERANCE * size)))
+    if bad.size:
+        first = np.unravel_index(bad[0], total.shape) if total.ndim else ()
+        row = u[first] if first else u
+        where = f" (point {tuple(int(i) for i in first)})" if first else ""
+        raise ValueError(
+            f"{name} must be area coordinates with u1 + u2 + u3 = 1; got "
+            f"{[str(x) if _is_exact(u) else float(x) for x in row]}{where}, which sums to "
+            f"{total[first] if first else total}"
+        )
+    return u
+
+
+def bnet_degree(length: int):
+    """The degree n of a B-net of ``length = (n+1)(n+2)/2`` coefficients, or None if none fits."""
+    n = (math.isqrt(8 * length + 1) - 3) // 2
+    return n if n >= 0 and (n + 1) * (n + 2) // 2 == length else None
+
+
+def bnet(value, name: str = "net") -> np.ndarray:
+    """A B-net: shape (N,) or (N, d), N = (n+1)(n+2)/2 for some n >= 0; Fractions kept."""
+    arr = finite_array(value, name, allow_object=True)
+    if arr.ndim not in (1, 2):
+        raise ValueError(
+            f"{name} must be a B-net of shape (N,) (a scalar patch) or (N, d) (a patch in R^d), "
+            f"N = (n+1)(n+2)/2, in the storage order of cagd.triangular; got an array of shape "
+            f"{arr.shape}"
+        )
+    length = arr.shape[0]
+    if length == 0:
+        raise ValueError(f"{name} must hold at least one coefficient (degree n >= 0); got none")
+    if arr.ndim == 2 and arr.shape[1] == 0:
+        raise ValueError(f"{name} must have at least one coordinate; got shape {arr.shape}")
+    n = bnet_degree(length)
+    if n is None:
+        below = (math.isqrt(8 * length + 1) - 3) // 2
+        size = lambda m: (m + 1) * (m + 2) // 2  # noqa: E731
+        raise ValueError(
+            f"{name} must hold (n+1)(n+2)/2 coefficients for some degree n (1, 3, 6, 10, 15, 21, "
+            f"...); got {length}, which fits no degree (n = {below} needs {size(below)}, "
+            f"n = {below + 1} needs {size(below + 1)})"
+        )
+    return arr

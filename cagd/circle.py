@@ -32,12 +32,11 @@ boundaries, :func:`classify_curve` by computing on the curve itself.
 from __future__ import annotations
 
 import math
-import numbers
 from fractions import Fraction
 
 import numpy as np
 
-from . import _validate, bernstein
+from . import _validate, bernstein, planar
 
 __all__ = [
     "LAMBDA0",
@@ -90,20 +89,16 @@ CUSP_LAMBDA = 2.0
 #: The shapes of :func:`classify`, in the order of the codes of :func:`classification_grid`.
 SHAPES = ("ordinary", "one inflection", "two inflections", "cusp", "loop")
 
+#: :func:`classification_grid` decides at most this many grid cells with ``method="curve"``
+#: (each one a computation on a curve); ``method="regions"`` is vectorised and is limited
+#: only by the size of its result (:data:`MAX_GRID_CELLS`).
+MAX_CURVE_CELLS = 4_000
+MAX_GRID_CELLS = 10_000_000
+
 
 def _number(value, name: str):
-    """A finite real number: a Fraction stays exact, anything else becomes a float."""
-    if isinstance(value, Fraction):
-        return value
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        arr = _validate.parameters(value, name)  # raises a clear error for junk
-        if arr.ndim != 0:
-            raise ValueError(f"{name} must be a single real number; got an array of shape {arr.shape}")
-        value = float(arr)
-    value = float(value)
-    if not math.isfinite(value):
-        raise ValueError(f"{name} must be finite (it is NaN or infinity)")
-    return value
+    """A finite real number: a Fraction stays exact (an int does not: it becomes a float)."""
+    return _validate.real_number(value, name, exact=isinstance(value, Fraction))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -139,7 +134,7 @@ def radial_error(lam, t) -> np.ndarray:
     """
     b = quarter_circle_cubic(float(_number(lam, "lam")))
     p = bernstein.evaluate(b, t)
-    return p[..., 0] ** 2 + p[..., 1] ** 2 - 1.0
+    return _validate.finite_result("lam and t", lambda: p[..., 0] * p[..., 0] + p[..., 1] * p[..., 1] - 1.0)
 
 
 def radial_error_coefficients(lam) -> np.ndarray:
@@ -152,7 +147,7 @@ def radial_error_coefficients(lam) -> np.ndarray:
     # square the power forms x = 1 + 3(λ-1)t² + (2-3λ)t³ and y = 3λt + 3(1-2λ)t² + (3λ-2)t³:
     # fewer cancellations than converting the degree-6 Bernstein form of ε
     x, y = bernstein.to_power(b[:, 0]), bernstein.to_power(b[:, 1])
-    eps = np.convolve(x, x) + np.convolve(y, y)
+    eps = _validate.finite_result("lam", lambda: np.convolve(x, x) + np.convolve(y, y))
     eps[0] = eps[0] - 1
     return eps
 
@@ -172,7 +167,7 @@ def radial_error_closed_form(lam):
     (Fraction(2, 1), Fraction(0, 1))
     """
     lam = _number(lam, "lam")
-    return 9 * lam**2 + 6 * lam - 6, -2 * (3 * lam - 2) ** 2
+    return _validate.finite_result("lam", lambda: (9 * lam * lam + 6 * lam - 6, -2 * (3 * lam - 2) * (3 * lam - 2)))
 
 
 def max_radial_error(lam) -> tuple[float, float]:
@@ -281,17 +276,6 @@ def tangent_cubic(lam, mu) -> np.ndarray:
     return np.array([[one, zero], [one, lam], [mu, one], [zero, one]], dtype=object if exact else float)
 
 
-def _cubic(points) -> np.ndarray:
-    p = _validate.coefficients(points, "points", exact=True).astype(float)
-    if p.shape != (4, 2):
-        raise ValueError(f"points must be the control points of a planar cubic, shape (4, 2); got shape {p.shape}")
-    return p
-
-
-def _cross(u, v):
-    return u[0] * v[1] - u[1] * v[0]
-
-
 def singular_point(points, *, tol: float = 1e-9):
     """``(kind, s, t)``: the singular point of a planar polynomial cubic (C4.3, C4.6).
 
@@ -303,28 +287,23 @@ def singular_point(points, *, tol: float = 1e-9):
     in [0, 1]), ``"cusp"`` (s = t, P'(s) = 0), ``"acnode"`` (complex conjugate s, t: an
     isolated real point off the curve) or ``"none"`` (p2 × p3 = 0: a parabola, a line, or
     a singular point at infinity); s, t are then NaN. The parameters may lie outside [0, 1].
+    This is the method of :func:`cagd.planar.self_intersection` (σ = u, σ² - 4π = 4w - 3u²),
+    and the computation is the same. A curve of degree < 3 is elevated first. For floats
+    ``p2 × p3`` counts as 0 when ``|p2 × p3| <= tol (|p1| + |p2| + |p3|)²`` and ``σ² - 4π`` when
+    ``|σ² - 4π| <= tol (1 + σ²)`` (or when within rounding); Fractions are decided exactly.
 
     >>> singular_point(tangent_cubic(2.0, 2.0))
     ('cusp', 0.5, 0.5)
     """
-    p = _cubic(points).astype(float)
-    center = p.mean(axis=0)
-    size = float(np.max(np.abs(p - center))) or 1.0
-    c = bernstein.to_power((p - center) / size)
-    p1, p2, p3 = c[1], c[2], c[3]
-    den = float(_cross(p2, p3))
-    scale = float(np.linalg.norm(p1) + np.linalg.norm(p2) + np.linalg.norm(p3)) ** 2
-    if abs(den) <= tol * scale:
+    tol = _validate.tolerance(tol)
+    kind, sigma, disc = planar._double_point(points, "the singular point", tol)
+    if kind == "none":
         return "none", math.nan, math.nan
-    sigma = -_cross(p1, p3) / den
-    pi = sigma * sigma - _cross(p1, p2) / den
-    disc = sigma * sigma - 4.0 * pi
-    if abs(disc) <= tol * (1.0 + sigma * sigma):
-        return "cusp", float(sigma / 2.0), float(sigma / 2.0)
-    if disc > 0:
-        r = math.sqrt(disc)
-        return "crunode", float((sigma - r) / 2.0), float((sigma + r) / 2.0)
-    r = math.sqrt(-disc)
+    if kind == "cusp":
+        return "cusp", sigma / 2.0, sigma / 2.0
+    r = math.sqrt(abs(disc))
+    if kind == "crunode":
+        return "crunode", (sigma - r) / 2.0, (sigma + r) / 2.0
     return "acnode", complex(sigma / 2.0, -r / 2.0), complex(sigma / 2.0, r / 2.0)
 
 
@@ -341,24 +320,31 @@ def classify(lam, mu, *, tol: float = 1e-12) -> str:
     The double point's parameters satisfy ``σ² - 4π = 3λμ (-g) / (3λμ - λ - μ)²``; on the
     diagonal λ = μ this is Chang's C4.3 (inflections iff 1 < λ < 2, cusp at 2, loop beyond).
     λ and μ must be positive. Fractions are decided exactly; for floats the cusp is
-    ``|g| <= tol λμ``.
+    ``|g| <= tol λμ`` (computed as ``g / (λμ) = 1 - 4 (1 - 1/λ)(1 - 1/μ)``, which does not
+    overflow for large λ, μ); ``tol`` is a tolerance >= 0.
 
     >>> classify(0.5, 0.5), classify(1.5, 1.5), classify(2, 2), classify(3, 3)
     ('ordinary', 'two inflections', 'cusp', 'loop')
     """
-    lam, mu = _number(lam, "lam"), _number(mu, "mu")
-    for name, value in (("lam", lam), ("mu", mu)):
-        if value <= 0:
-            raise ValueError(f"{name} must be positive (a tangent length); got {value!r}")
-    if lam <= 1 and mu <= 1:
-        return "ordinary"
-    if (lam > 1) != (mu > 1):
-        return "one inflection"
-    g = lam * mu - 4 * (lam - 1) * (mu - 1)
+    lam = _validate.positive_number(lam, "lam", exact=isinstance(lam, Fraction), what=" (a tangent length)")
+    mu = _validate.positive_number(mu, "mu", exact=isinstance(mu, Fraction), what=" (a tangent length)")
+    tol = _validate.tolerance(tol)
     exact = isinstance(lam, Fraction) and isinstance(mu, Fraction)
-    if (g == 0) if exact else (abs(g) <= tol * lam * mu):
-        return "cusp"
-    return "two inflections" if g > 0 else "loop"
+    lams, mus = (np.array([v], dtype=object if exact else float) for v in (lam, mu))
+    return SHAPES[int(_region_codes(lams, mus, 0 if exact else tol)[0])]
+
+
+def _region_codes(lam: np.ndarray, mu: np.ndarray, tol: float) -> np.ndarray:
+    """The :func:`classify` code of each pair (lam[k], mu[k]) of positive tangent lengths.
+
+    Vectorised; object arrays of Fractions give exact codes (with ``tol = 0``).
+    """
+    lam_big, mu_big = lam > 1, mu > 1
+    # g / (λμ) = 1 - 4 (1 - 1/λ)(1 - 1/μ): the sign of g, without overflow for large λ, μ
+    g = 1 - 4 * (1 - 1 / np.where(lam_big, lam, 2)) * (1 - 1 / np.where(mu_big, mu, 2))
+    cusp = np.array([abs(x) <= tol for x in g]) if g.dtype == object else np.abs(g) <= tol
+    both = np.where(cusp, 3, np.where(g > 0, 2, 4))  # cusp, two inflections, loop
+    return np.where(lam_big & mu_big, both, np.where(lam_big | mu_big, 1, 0)).astype(int)
 
 
 def _real_roots(c, lo: float, hi: float) -> list[float]:
@@ -383,13 +369,14 @@ def classify_curve(points, *, tol: float = 1e-9) -> str:
     >>> classify_curve(tangent_cubic(2.5, 2.5)), classify_curve(tangent_cubic(0.3, 1.7))
     ('loop', 'one inflection')
     """
-    p = _cubic(points).astype(float)
+    p = planar._cubic_points(points, "classify_curve")[0].astype(float)
+    tol = _validate.tolerance(tol)
     size = float(np.max(np.abs(p - p[0])))
     if size == 0:
         return "degenerate"
     q = (p - p[0]) / size
     a, b, c = np.diff(q, axis=0)
-    e0, e1, e2 = _cross(a, b), _cross(a, c) / 2.0, _cross(b, c)
+    e0, e1, e2 = planar._cross2(a, b), planar._cross2(a, c) / 2.0, planar._cross2(b, c)
     if max(abs(e0), abs(e1), abs(e2)) <= tol:
         return "degenerate"
     # cusp: P'(t)/3 = a (1-t)^2 + 2 b t (1-t) + c t^2 = 0 for some t in [0, 1]
@@ -432,7 +419,7 @@ def cusp_curve(lam) -> np.ndarray:
     lam = _validate.parameters(lam, "lam")
     if np.any(lam <= 4.0 / 3.0):
         raise ValueError("lam must be greater than 4/3 on the cusp curve (its asymptote is lam = 4/3)")
-    return 4.0 * (lam - 1.0) / (3.0 * lam - 4.0)
+    return (lam - 1.0) / (0.75 * lam - 1.0)  # = 4(λ - 1)/(3λ - 4), rounded alike, no overflow
 
 
 def classification_grid(lams, mus, *, method: str = "regions") -> np.ndarray:
@@ -441,7 +428,8 @@ def classification_grid(lams, mus, *, method: str = "regions") -> np.ndarray:
     Row j, column i is the shape of ``tangent_cubic(lams[i], mus[j])``: the layout of an
     image with λ along x and μ along y. ``method="regions"`` uses :func:`classify`,
     ``method="curve"`` uses :func:`classify_curve` (slower; the two agree off the
-    boundaries).
+    boundaries). The grid has at most :data:`MAX_GRID_CELLS` cells, and at most
+    :data:`MAX_CURVE_CELLS` with ``method="curve"`` (``ValueError`` above).
 
     >>> classification_grid([0.5, 1.5, 3.0], [0.5, 3.0]).tolist()
     [[0, 1, 1], [1, 2, 4]]
@@ -450,13 +438,16 @@ def classification_grid(lams, mus, *, method: str = "regions") -> np.ndarray:
     mus = np.atleast_1d(_validate.parameters(mus, "mus"))
     if lams.ndim != 1 or mus.ndim != 1:
         raise ValueError("lams and mus must be 1-D arrays of tangent lengths")
-    if method == "regions":
-        decide = lambda lam, mu: classify(float(lam), float(mu))  # noqa: E731
-    elif method == "curve":
-        if np.any(lams <= 0) or np.any(mus <= 0):
-            raise ValueError("lams and mus must be positive (tangent lengths)")
-        decide = lambda lam, mu: classify_curve(tangent_cubic(float(lam), float(mu)))  # noqa: E731
-    else:
+    if method not in ("regions", "curve"):
         raise ValueError(f"method must be 'regions' or 'curve'; got {method!r}")
+    cells = lams.size * mus.size
+    limit = MAX_GRID_CELLS if method == "regions" else MAX_CURVE_CELLS
+    _validate.result_size(cells, "lams and mus", limit=limit, what="grid cells")
+    if np.any(lams <= 0) or np.any(mus <= 0):
+        raise ValueError("lams and mus must be positive (tangent lengths)")
+    lam_grid, mu_grid = np.meshgrid(lams, mus)  # row j: mus[j]; column i: lams[i]
+    if method == "regions":
+        return _region_codes(lam_grid, mu_grid, 1e-12)  # the default tol of classify
     index = {name: k for k, name in enumerate(SHAPES)}
-    return np.array([[index[decide(lam, mu)] for lam in lams] for mu in mus], dtype=int)
+    shapes = [classify_curve(tangent_cubic(lam, mu)) for lam, mu in zip(lam_grid.flat, mu_grid.flat)]
+    return np.array([index[shape] for shape in shapes], dtype=int).reshape(lam_grid.shape)

@@ -14,6 +14,10 @@ basis). Control points given as ``Fraction`` objects (an object array) stay exac
 :func:`convex_hull`, :func:`to_edge_vectors` and :func:`from_edge_vectors` (with a rational
 ``t0``, ``a``, ``b``); values (:func:`evaluate`, :func:`curvature`, ...) are floats.
 
+Curvature, torsion, the convex hull and the hull test are computed in a frame scaled by a
+power of two (exact), so they stay right for coordinates near 1e+-200. No result shares
+memory with an input.
+
 >>> import numpy as np
 >>> from cagd import curves
 >>> b = np.array([[0.0, 0.0], [1.0, 2.0], [3.0, 2.0], [4.0, 0.0]])
@@ -55,7 +59,22 @@ __all__ = [
 #: 2**MAX_SUBDIVISION_DEPTH pieces is the most :func:`subdivide_repeatedly` will make.
 MAX_SUBDIVISION_DEPTH = 20
 
+#: :func:`subdivide_repeatedly` runs de Casteljau's algorithm on every piece: its work and
+#: memory grow as ``2**depth * (n + 1)**2 * d``, kept at most this (for Fractions, which are
+#: slower, at most ``MAX_EXACT_SUBDIVISION_WORK``).
+MAX_SUBDIVISION_WORK = 100_000_000
+MAX_EXACT_SUBDIVISION_WORK = 1_000_000
 
+#: The most values :func:`bezier_basis` returns, ``(n + 1) * size(t)``.
+MAX_BASIS_VALUES = 4_000_000
+
+#: :func:`hulls_may_intersect` projects every hull vertex on every edge direction and normal:
+#: the two hulls have at most this many vertices together (fewer for Fractions, slower).
+MAX_HULL_VERTICES = 5_000
+MAX_EXACT_HULL_VERTICES = 1_000
+
+
+# ---------------------------------------------------------------------------------------------
 def _points(value, name: str = "points", **kwargs) -> np.ndarray:
     return _validate.control_points(value, name, exact=True, **kwargs)
 
@@ -88,7 +107,8 @@ def evaluate(points, t) -> np.ndarray:
     >>> evaluate([[0, 0], [1, 1], [2, 0]], [0.0, 0.5, 1.0]).tolist()
     [[0.0, 0.0], [1.0, 0.5], [2.0, 0.0]]
     """
-    return bernstein.evaluate(_points(points), t)
+    pts = _points(points)
+    return _validate.finite_result("points and t", lambda: bernstein.evaluate(pts, t))
 
 
 def de_casteljau(points, t) -> list[np.ndarray]:
@@ -103,7 +123,8 @@ def de_casteljau(points, t) -> list[np.ndarray]:
     >>> [level.tolist() for level in levels]
     [[[0.0, 0.0], [2.0, 2.0], [4.0, 0.0]], [[1.0, 1.0], [3.0, 1.0]], [[2.0, 1.0]]]
     """
-    return bernstein.de_casteljau(_points(points), t)
+    pts = _points(points)
+    return _validate.finite_result("points and t", lambda: bernstein.de_casteljau(pts, t))
 
 
 def hodograph(points) -> np.ndarray:
@@ -128,9 +149,19 @@ def derivative(points, order: int = 1) -> np.ndarray:
     return bernstein.derivative(_points(points), order)
 
 
-def _derivative_values(points: np.ndarray, t, orders) -> list[np.ndarray]:
+def _derivative_values(points: np.ndarray, t, orders) -> tuple[np.ndarray, list[np.ndarray]]:
+    """``scale`` (shape(t)) and the derivatives of the given orders (the first is 1) divided by it.
+
+    ``scale`` is a power of two, per t, with ``max |P'(t)| / scale`` in [0.5, 1) (or 1 where
+    P'(t) = 0): products of the scaled derivatives neither overflow nor underflow, for
+    coordinates near 1e+-200 or far from [0, 1], and curvature and torsion scale as 1/scale.
+    """
     pts = points.astype(float)
-    return [bernstein.evaluate(bernstein.derivative(pts, k), t) for k in orders]
+    s = _validate.power_of_two_scale(pts)
+    derivatives = [bernstein.derivative(pts / s, k) for k in orders]
+    values = _validate.finite_result("points and t", lambda: [bernstein.evaluate(d, t) for d in derivatives])
+    m = np.ldexp(1.0, np.frexp(np.max(np.abs(values[0]), axis=-1))[1])  # frexp(0) = (0, 0): m = 1
+    return s * m, [v / m[..., None] for v in values]
 
 
 def curvature(points, t) -> np.ndarray:
@@ -140,6 +171,9 @@ def curvature(points, t) -> np.ndarray:
     curve turns to the left (counter-clockwise). In R^d, d >= 3, the unsigned curvature
     ``|P' x P''| / |P'|^3`` (for d > 3 with ``|P' x P''|^2 = |P'|^2 |P''|^2 - (P'.P'')^2``).
     Where the curve is not regular (``P'(t) = 0``) the curvature is undefined: ``nan``.
+    Computed from ``P'/s``, ``P''/s`` (s a power of two, per t) and divided by s: the
+    curvature of a scaled copy ``s P`` is ``1/s`` times that of P, and coordinates near
+    1e+-200 (or t far outside [0, 1]) neither overflow nor underflow in between.
 
     >>> parabola = [[-1, 1], [0, -1], [1, 1]]       # y = x^2, x = 2t - 1
     >>> curvature(parabola, [0.5, 1.0]).round(12).tolist()   # 2/(1 + 4x^2)^(3/2)
@@ -150,7 +184,7 @@ def curvature(points, t) -> np.ndarray:
     if d < 2:
         raise ValueError(f"points must be in R^d with d >= 2 for curvature; got shape {pts.shape}")
     t = _validate.parameters(t, "t")
-    v, a = _derivative_values(pts, t, (1, 2))
+    scale, (v, a) = _derivative_values(pts, t, (1, 2))
     speed = np.sqrt(np.sum(v * v, axis=-1))
     if d == 2:
         cross = v[..., 0] * a[..., 1] - v[..., 1] * a[..., 0]
@@ -160,14 +194,15 @@ def curvature(points, t) -> np.ndarray:
         gram = np.sum(v * v, axis=-1) * np.sum(a * a, axis=-1) - np.sum(v * a, axis=-1) ** 2
         cross = np.sqrt(np.maximum(gram, 0.0))
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(speed > 0, cross / np.where(speed > 0, speed, 1.0) ** 3, np.nan)
+        return np.where(speed > 0, cross / np.where(speed > 0, speed, 1.0) ** 3, np.nan) / scale
 
 
 def torsion(points, t) -> np.ndarray:
     """Torsion ``det(P', P'', P''') / |P' x P''|^2`` of a space curve (d = 3) at ``t``.
 
     Zero for a planar curve; undefined (``nan``) where ``P' x P'' = 0`` (straight pieces,
-    cusps, inflection points).
+    cusps, inflection points). Like the curvature it scales as ``1/s`` for a copy ``s P``
+    (and is computed that way).
 
     >>> twisted = [[0, 0, 0], [1, 0, 0], [2, 1, 0], [3, 3, 3]]   # 3 (t, t^2, t^3)
     >>> torsion(twisted, [0.0]).round(12).tolist()               # 1 / (1 + 9t^2 + 9t^4) at t = 0
@@ -175,11 +210,11 @@ def torsion(points, t) -> np.ndarray:
     """
     pts = _points(points, dimension=3, purpose="for torsion")
     t = _validate.parameters(t, "t")
-    v, a, j = _derivative_values(pts, t, (1, 2, 3))
+    scale, (v, a, j) = _derivative_values(pts, t, (1, 2, 3))
     binormal = np.cross(v, a)
     norm2 = np.sum(binormal**2, axis=-1)
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(norm2 > 0, np.sum(binormal * j, axis=-1) / np.where(norm2 > 0, norm2, 1.0), np.nan)
+        return np.where(norm2 > 0, np.sum(binormal * j, axis=-1) / np.where(norm2 > 0, norm2, 1.0), np.nan) / scale
 
 
 # ---------------------------------------------------------------------------------------------
@@ -227,7 +262,7 @@ def subdivide(points, t0) -> tuple[np.ndarray, np.ndarray]:
     """
     pts = _points(points)
     t0 = _float_or_exact(pts, t0, "t0")
-    return _split(_as_working(pts, t0), t0)
+    return _validate.finite_result("points and t0", lambda: _split(_as_working(pts, t0), t0))
 
 
 def _growth(t) -> float:
@@ -263,10 +298,12 @@ def restrict(points, a, b) -> np.ndarray:
     # route 1 divides by hi, route 2 by 1 - lo; they cannot both vanish since lo < hi
     route1 = _growth(hi) * _growth(lo / hi) if hi != 0 else math.inf
     route2 = _growth(lo) * _growth((hi - lo) / (1 - lo)) if lo != 1 else math.inf
-    if route1 <= route2:
-        piece = _split(_split(work, hi)[0], lo / hi)[1]  # P(hi (lo/hi + s (1 - lo/hi)))
-    else:
-        piece = _split(_split(work, lo)[1], (hi - lo) / (1 - lo))[0]  # P(lo + (hi - lo) s)
+    if route1 <= route2:  # P(hi (lo/hi + s (1 - lo/hi)))
+        first = _validate.finite_result("points, a and b", lambda: _split(work, hi)[0])
+        piece = _validate.finite_result("points, a and b", lambda: _split(first, lo / hi)[1])
+    else:  # P(lo + (hi - lo) s)
+        first = _validate.finite_result("points, a and b", lambda: _split(work, lo)[1])
+        piece = _validate.finite_result("points, a and b", lambda: _split(first, (hi - lo) / (1 - lo))[0])
     return piece if a < b else piece[::-1].copy()
 
 
@@ -276,6 +313,10 @@ def subdivide_repeatedly(points, depth: int) -> np.ndarray:
     Piece k is the curve on ``[k / 2**depth, (k + 1) / 2**depth]`` (Štampar S2.5, fig. 12).
     The control polygons converge to the curve quadratically: the second differences of the
     pieces shrink by at least a factor 4 per step (Chang C3.T3.2, remarks 4 and 5).
+    ``depth`` is at most :data:`MAX_SUBDIVISION_DEPTH`, and ``2**depth * (n + 1)**2 * d`` (the
+    work, and the memory de Casteljau's levels take) at most :data:`MAX_SUBDIVISION_WORK`
+    (:data:`MAX_EXACT_SUBDIVISION_WORK` for Fraction points); a larger request raises
+    ``ValueError`` before anything is computed.
 
     >>> subdivide_repeatedly([[0, 0], [1, 1], [2, 0]], 1).tolist()
     [[[0.0, 0.0], [0.5, 0.5], [1.0, 0.5]], [[1.0, 0.5], [1.5, 0.5], [2.0, 0.0]]]
@@ -286,10 +327,15 @@ def subdivide_repeatedly(points, depth: int) -> np.ndarray:
         raise ValueError(
             f"depth must be at most {MAX_SUBDIVISION_DEPTH} ({2**MAX_SUBDIVISION_DEPTH} pieces); got {depth}"
         )
-    half = Fraction(1, 2) if pts.dtype == object else 0.5
-    if pts.dtype != object:
-        pts = pts.astype(float)
+    exact = pts.dtype == object
     n1, d = pts.shape
+    _validate.result_size(
+        2**depth * n1 * n1 * d, "depth", limit=MAX_EXACT_SUBDIVISION_WORK if exact else MAX_SUBDIVISION_WORK,
+        what="de Casteljau values (2**depth (n+1)^2 d)",
+    )
+    half = Fraction(1, 2) if exact else 0.5
+    if not exact:
+        pts = pts.astype(float)
     pieces = pts[None]  # (pieces, n+1, d)
     for _ in range(depth):
         # all pieces at once: their coordinates side by side as one curve in R^(pieces * d)
@@ -323,6 +369,24 @@ def _cross(o, a, b):
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
 
 
+#: :func:`convex_hull` takes at most this many points (its monotone chain is a Python loop:
+#: about two seconds for a million points that all lie on the hull).
+MAX_HULL_POINTS = 1_000_000
+
+
+def _drop_interior(pts: np.ndarray) -> np.ndarray:
+    """Without the points strictly inside the quadrilateral of the extreme points (Akl-Toussaint).
+
+    They are no hull vertices; dropping them at once leaves the monotone chain, a Python
+    loop, only the points near the hull. ``pts`` are floats below 1 in size (scaled).
+    """
+    x, y = pts[:, 0], pts[:, 1]
+    quad = pts[[np.argmin(x), np.argmin(y), np.argmax(x), np.argmax(y)]]  # counter-clockwise
+    edge = np.roll(quad, -1, axis=0) - quad
+    cross = edge[:, 0] * (y[:, None] - quad[:, 1]) - edge[:, 1] * (x[:, None] - quad[:, 0])
+    return pts[~np.all(cross > 16 * np.finfo(float).eps, axis=1)]  # a margin for rounding
+
+
 def convex_hull(points) -> np.ndarray:
     """Vertices of the convex hull of planar points, counter-clockwise, shape ``(k, 2)``.
 
@@ -330,17 +394,27 @@ def convex_hull(points) -> np.ndarray:
     dropping every point that does not make a strict left turn. Starts at the point with the
     smallest x (then the smallest y); repeated and collinear points are not vertices. Two
     vertices when the points are collinear (the hull is a segment), one when they coincide.
-    Fraction input gives an exact hull (of Fraction rows).
+    Fraction input gives an exact hull (of Fraction rows); float input is scaled by a power
+    of two for the turn tests, so coordinates near 1e+-200 lose no vertex. At most
+    :data:`MAX_HULL_POINTS` points (``ValueError`` above).
 
     >>> convex_hull([[0, 0], [2, 0], [1, 1], [2, 2], [0, 2], [1, 0]]).tolist()
     [[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]
     """
     pts = _points(points, dimension=2, purpose="for a planar convex hull")
-    if pts.dtype != object:
+    _validate.result_size(pts.shape[0], "points", limit=MAX_HULL_POINTS, what="points")
+    s = 1.0
+    if pts.dtype == object:
+        rows = sorted({(p[0], p[1]) for p in pts.tolist()})
+    else:
         pts = pts.astype(float)
-    rows = sorted({(p[0], p[1]) for p in pts.tolist()})
+        s = _validate.power_of_two_scale(pts)
+        pts = pts / s + 0.0  # exact; the cross products below neither overflow nor underflow (+ 0.0: no -0.0)
+        pts = _drop_interior(pts)
+        pts = pts[np.lexsort((pts[:, 1], pts[:, 0]))]  # sorted by (x, y)
+        rows = pts[np.r_[True, np.any(pts[1:] != pts[:-1], axis=1)]].tolist()  # no repeats
     if len(rows) <= 2:
-        return np.array(rows, dtype=pts.dtype).reshape(len(rows), 2)
+        return np.array(rows, dtype=pts.dtype).reshape(len(rows), 2) * s
 
     def chain(seq):
         out: list = []
@@ -352,20 +426,16 @@ def convex_hull(points) -> np.ndarray:
 
     lower, upper = chain(rows), chain(reversed(rows))
     hull = lower[:-1] + upper[:-1]
-    return np.array(hull, dtype=pts.dtype)
+    return np.array(hull, dtype=pts.dtype) * s
 
 
-def _axes(hull: np.ndarray) -> list[np.ndarray]:
-    """Edge directions and edge normals of a hull polygon (a segment has one edge)."""
+def _axes(hull: np.ndarray) -> np.ndarray:
+    """Edge directions and edge normals of a hull polygon, shape (m, 2) (a segment has one edge)."""
     k = hull.shape[0]
     if k < 2:
-        return []
-    edges = [hull[(i + 1) % k] - hull[i] for i in range(k if k > 2 else 1)]
-    axes = []
-    for e in edges:
-        axes.append(e)
-        axes.append(np.array([-e[1], e[0]], dtype=hull.dtype))
-    return axes
+        return hull[:0]
+    edges = np.roll(hull, -1, axis=0) - hull if k > 2 else hull[1:] - hull[:1]
+    return np.concatenate([edges, np.stack([-edges[:, 1], edges[:, 0]], axis=1)])
 
 
 def hulls_may_intersect(p, q) -> bool:
@@ -377,7 +447,11 @@ def hulls_may_intersect(p, q) -> bool:
     convex polygons are disjoint iff their projections on the normal of some edge of one
     of them are disjoint intervals (the edge directions are tried too, for hulls that are
     segments or points). With floats, projections that are apart by no more than a few
-    rounding errors count as touching, so touching hulls are never reported disjoint.
+    rounding errors count as touching, so touching hulls are never reported disjoint. Both
+    polygons are scaled by one power of two first: the verdict holds near 1e+-200 too.
+    The work grows as the square of the number of hull vertices: together at most
+    :data:`MAX_HULL_VERTICES` (:data:`MAX_EXACT_HULL_VERTICES` for Fractions), ``ValueError``
+    above.
 
     >>> hulls_may_intersect([[0, 0], [1, 1], [2, 0]], [[0, 2], [1, 1.5], [2, 2]])
     False
@@ -389,17 +463,25 @@ def hulls_may_intersect(p, q) -> bool:
     exact = p.dtype == object and q.dtype == object
     if not exact:
         p, q = p.astype(float), q.astype(float)
+        s = _validate.power_of_two_scale(np.vstack([p, q]))
+        p, q = p / s, q / s  # the projections (products of coordinates) stay in range
     hp, hq = convex_hull(p), convex_hull(q)
-    axes = _axes(hp) + _axes(hq)
-    if not axes:  # two single points
-        axes = [hq[0] - hp[0]]
+    _validate.result_size(
+        hp.shape[0] + hq.shape[0], "p and q", limit=MAX_EXACT_HULL_VERTICES if exact else MAX_HULL_VERTICES,
+        what="hull vertices",
+    )
+    axes = np.concatenate([_axes(hp), _axes(hq)])
+    if axes.shape[0] == 0:  # two single points
+        axes = hq[:1] - hp[:1]
         if all(c == 0 for c in axes[0]):
             return True
     scale = 0.0 if exact else float(max(np.max(np.abs(hp)), np.max(np.abs(hq))))
-    for axis in axes:
+    block = max(1, 2**20 // (hp.shape[0] + hq.shape[0]))  # axes at a time: about a million projections
+    for lo in range(0, axes.shape[0], block):
+        axis = axes[lo : lo + block].T
         sp, sq = hp @ axis, hq @ axis
-        margin = 0.0 if exact else 16 * np.finfo(float).eps * scale * float(np.sum(np.abs(axis)))
-        if max(sp) + margin < min(sq) or max(sq) + margin < min(sp):
+        margin = 0 if exact else 16 * np.finfo(float).eps * scale * np.sum(np.abs(axis), axis=0)
+        if np.any((sp.max(axis=0) + margin < sq.min(axis=0)) | (sq.max(axis=0) + margin < sp.min(axis=0))):
             return False
     return True
 
@@ -415,14 +497,19 @@ def bezier_basis(n: int, t) -> np.ndarray:
     ``f_0^n = 1`` and ``f_i^n = B_i^n + B_(i+1)^n + ... + B_n^n`` (Forrest 1972), so that
     ``sum_i a_i f_i^n(t) = sum_i b_i B_i^n(t)`` with the edge vectors ``a`` of
     :func:`to_edge_vectors`. Each ``f_i^n`` (i >= 1) rises from 0 at t = 0 to 1 at t = 1.
+    The result holds at most :data:`MAX_BASIS_VALUES` numbers (``(n + 1) * size(t)``); a ``t``
+    so far outside [0, 1] that the values overflow raises ``ValueError``.
 
     >>> bezier_basis(2, 0.5).tolist()        # 1, B_1 + B_2, B_2
     [1.0, 0.75, 0.25]
     """
     n = _validate.nonnegative_int(n, "n")
     t = _validate.parameters(t, "t")
-    b = bernstein.basis(n, np.arange(n + 1), t[..., None])
-    f = np.cumsum(b[..., ::-1], axis=-1)[..., ::-1]
+    _validate.result_size((n + 1) * t.size, "n", limit=MAX_BASIS_VALUES, what="basis values ((n+1) size(t))")
+    def tails():  # f_i = B_i + ... + B_n: sums from the right
+        return np.cumsum(bernstein.basis(n, np.arange(n + 1), t[..., None])[..., ::-1], axis=-1)[..., ::-1]
+
+    f = _validate.finite_result("n and t", tails)
     f[..., 0] = 1.0  # exactly, not the rounded sum of the B_i^n
     return f
 
@@ -436,7 +523,7 @@ def to_edge_vectors(points) -> np.ndarray:
     pts = _points(points)
     if pts.dtype != object:
         pts = pts.astype(float)
-    return np.concatenate([pts[:1], np.diff(pts, axis=0)])
+    return _validate.finite_result("points", lambda: np.concatenate([pts[:1], np.diff(pts, axis=0)]))
 
 
 def from_edge_vectors(a) -> np.ndarray:
@@ -448,4 +535,4 @@ def from_edge_vectors(a) -> np.ndarray:
     vec = _points(a, "a")
     if vec.dtype != object:
         vec = vec.astype(float)
-    return np.cumsum(vec, axis=0)
+    return _validate.finite_result("a", lambda: np.cumsum(vec, axis=0))

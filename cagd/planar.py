@@ -22,6 +22,10 @@ cubics of Chang C4.1, ``P0 = (1, 0), P1 = (1, λ), P2 = (λ, 1), P3 = (0, 1)``, 
 ``-λ(3λ - 2) [t^2 - t + (λ - 1)/(3λ - 2)]``: inflections for 1 < λ < 2, a cusp at t = 1/2
 for λ = 2 and a loop for λ > 2 (Chang C4.3).
 
+Float control points are divided by a power of two (exactly) before any sign test, so every
+verdict is the same for a copy scaled to coordinates near 1e+-200. Flags (``all_real``)
+must be ``True`` or ``False`` and tolerances (``rtol``, ``atol``) finite reals >= 0.
+
 >>> from cagd import planar
 >>> planar.inflections([[1, 0], [1, 4/3], [4/3, 1], [0, 1]]).round(12).tolist()
 [0.211324865405, 0.788675134595]
@@ -52,9 +56,26 @@ __all__ = [
 
 _EPS = np.finfo(float).eps
 
+#: The most samples :func:`curve_is_convex` takes (about a second of work).
+MAX_SAMPLES = 1_000_000
 
-def _planar(points, purpose: str, exact: bool = True) -> np.ndarray:
-    return _validate.control_points(points, "points", exact=exact, dimension=2, purpose=purpose)
+#: The highest degree :func:`curvature_sign_changes` accepts: it finds the roots of a power
+#: form of degree 2n - 3, ill-conditioned long before its coefficients leave the float range.
+MAX_SIGN_CHANGE_DEGREE = 200
+
+
+def _planar(points, purpose: str, exact: bool = True) -> tuple[np.ndarray, float]:
+    """Planar control points divided by a power of two s (exactly), and s; Fractions are kept (s = 1).
+
+    Every question asked here is scale-invariant, and the scaled coordinates have products
+    that neither overflow nor underflow.
+    """
+    pts = _validate.control_points(points, "points", exact=True, dimension=2, purpose=purpose)
+    if exact and pts.dtype == object:
+        return pts, 1.0
+    pts = pts.astype(float)
+    s = _validate.power_of_two_scale(pts)
+    return pts / s, s
 
 
 def _cross2(u, v):
@@ -73,27 +94,37 @@ def _is_zero_vector(u) -> bool:
     return u[0] == 0 and u[1] == 0
 
 
-def _turn(u, v, exact: bool, rtol: float) -> float:
-    """Signed angle in [-π, π] turning direction u into direction v (both nonzero).
+def _turns(u: np.ndarray, v: np.ndarray, exact: bool, rtol: float):
+    """How each row of u (shape (k, 2), nonzero) turns into the same row of v.
 
-    Exactly 0 or π when u and v are parallel: exactly (Fractions) or within ``rtol |u| |v|``.
+    Returns ``sign`` (+1 left, -1 right, 0 parallel), ``angle`` = |θ| in [0, π] and ``back``
+    (parallel and opposite: θ = π). Parallel means a zero cross product: exactly (Fractions)
+    or within ``rtol |u| |v|``. The signs of exact input are exact.
     """
-    c, d = _cross2(u, v), _dot2(u, v)
-    if c == 0 or (not exact and abs(c) <= rtol * _norm(u) * _norm(v)):
-        return 0.0 if d > 0 else math.pi
-    return math.atan2(float(c), float(d))
+    c = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+    d = u[:, 0] * v[:, 0] + u[:, 1] * v[:, 1]
+    if exact:
+        parallel = c == 0
+        # atan2 only needs the ratio c : d; dividing by max(|c|, |d|) keeps both in float range
+        big = [max(abs(x), abs(y)) for x, y in zip(c, d)]
+        c = np.array([float(x / m) for x, m in zip(c, big)])
+        d = np.array([float(y / m) for y, m in zip(d, big)])
+    else:
+        parallel = np.abs(c) <= rtol * np.hypot(u[:, 0], u[:, 1]) * np.hypot(v[:, 0], v[:, 1])
+    sign = np.where(parallel, 0, np.sign(c))
+    back = parallel & (d < 0)
+    angle = np.where(parallel, np.where(back, math.pi, 0.0), np.abs(np.arctan2(c, d)))
+    return sign, angle, back
 
 
-def _turns_are_convex(turns, reversal_allowed) -> bool:
-    """One orientation for every turn (π counts for both) and total turning 2π (once around)."""
-    positive = any(0 < t < math.pi for t in turns)
-    negative = any(t < 0 and t > -math.pi for t in turns)
-    if positive and negative:
+def _turns_are_convex(sign, angle, back, back_allowed) -> bool:
+    """One orientation for every turn (0 and π count for both), turning straight back only
+    where allowed, and total turning 2π (once around)."""
+    if np.any(sign > 0) and np.any(sign < 0):
         return False
-    if any(abs(t) == math.pi and not ok for t, ok in zip(turns, reversal_allowed)):
+    if np.any(back & ~back_allowed):
         return False
-    total = sum(abs(t) for t in turns)
-    return total < 3 * math.pi  # a closed polygon turning one way turns 2π k; convex iff k = 1
+    return float(np.sum(angle)) < 3 * math.pi  # a closed polygon turning one way turns 2π k; convex iff k = 1
 
 
 # ---------------------------------------------------------------------------------------------
@@ -119,35 +150,24 @@ def polygon_is_convex(points, *, rtol: float = 1e-12) -> bool:
     Degenerate cases follow: a single point and a segment ``b_0 b_1`` are convex; collinear
     points are convex iff they are in monotone order along their line (the curve is then a
     segment traversed once). Two edges count as parallel when their cross product is at most
-    ``rtol |e| |f|`` (exact comparison for Fraction input).
+    ``rtol |e| |f|`` (exact comparison for Fraction input); ``rtol`` is a tolerance >= 0.
 
     >>> polygon_is_convex([[0, 0], [1, 2], [3, 2], [4, 0]])
     True
     >>> polygon_is_convex([[0, 0], [1, 2], [3, -2], [4, 0]])   # a zig-zag
     False
     """
-    pts = _planar(points, "for polygon convexity")
-    exact = pts.dtype == object
-    if not exact:
-        pts = pts.astype(float)
+    pts, _ = _planar(points, "for polygon convexity")
+    rtol = _validate.tolerance(rtol, "rtol")
     n = pts.shape[0] - 1
-    rtol = float(_validate.real_number(rtol, "rtol"))
-    if rtol < 0:
-        raise ValueError(f"rtol must be >= 0, got {rtol}")
-    vertices = list(pts)
-    edges = []  # (edge vector, index of its first vertex)
-    for i in range(n + 1):
-        e = vertices[(i + 1) % (n + 1)] - vertices[i]
-        if not _is_zero_vector(e):
-            edges.append((e, i))
-    if len(edges) == 0:  # a single point
+    edges = np.roll(pts, -1, axis=0) - pts  # edge i runs from b_i to b_(i+1), b_(n+1) = b_0
+    first = np.flatnonzero((edges[:, 0] != 0) | (edges[:, 1] != 0))  # first vertex of each real edge
+    if first.size == 0:  # a single point
         return True
-    turns, allowed = [], []
-    for k, (e, _) in enumerate(edges):
-        f, start = edges[(k + 1) % len(edges)]
-        turns.append(_turn(e, f, exact, rtol))
-        allowed.append(start == 0 or start == n)  # the turn happens at the first vertex of f
-    return _turns_are_convex(turns, allowed)
+    e = edges[first]
+    following = np.roll(first, -1)  # the turn from edge e to the next happens at its first vertex
+    sign, angle, back = _turns(e, edges[following], pts.dtype == object, rtol)
+    return _turns_are_convex(sign, angle, back, (following == 0) | (following == n))
 
 
 def _end_tangents(pts: np.ndarray):
@@ -182,6 +202,8 @@ def curve_is_convex(points, samples: int = 256, *, atol: float = 1e-12) -> bool:
        survives refinement down to an interval of 1e-12);
     3. the total turning of the closed curve is 2π (not 4π, 6π, ...).
 
+    ``2 <= samples <=`` :data:`MAX_SAMPLES` (``ValueError`` above); ``atol`` is a tolerance >= 0.
+
     Curvature of one sign with total turning of the arc at most 2π alone is not enough: a
     spiral with turning 1.9π is locally convex, but its end lies inside the convex hull of
     the rest; the corner turns of condition 1 catch it. Like any sampling it may miss a pair
@@ -193,11 +215,12 @@ def curve_is_convex(points, samples: int = 256, *, atol: float = 1e-12) -> bool:
     >>> curve_is_convex([[0, 0], [1, 2], [3, -2], [4, 0]])   # an S-curve: it has an inflection
     False
     """
-    pts = _planar(points, "for curve convexity").astype(float)
+    pts, _ = _planar(points, "for curve convexity", exact=False)
     samples = _validate.nonnegative_int(samples, "samples")
     if samples < 2:
         raise ValueError(f"samples must be at least 2, got {samples}")
-    atol = float(_validate.real_number(atol, "atol"))
+    _validate.result_size(samples, "samples", limit=MAX_SAMPLES, what="samples")
+    atol = _validate.tolerance(atol, "atol")
     t0_dir, t1_dir = _end_tangents(pts)
     if t0_dir is None:  # a constant curve: a point
         return True
@@ -227,12 +250,15 @@ def curve_is_convex(points, samples: int = 256, *, atol: float = 1e-12) -> bool:
         return False
     chord = pts[0] - pts[-1]
     if _is_zero_vector(chord):  # a closed curve: one corner where the ends meet
-        corners = [_turn(t1_dir, t0_dir, False, 1e-12)]
+        sign, angle, back = _turns(np.array([t1_dir]), np.array([t0_dir]), False, 1e-12)
     else:
-        corners = [_turn(t1_dir, chord, False, 1e-12), _turn(chord, t0_dir, False, 1e-12)]
-    arc = [0.0 if abs(x) <= atol else float(x) for x in delta]
-    corners = [0.0 if abs(x) <= atol else x for x in corners]
-    return _turns_are_convex(arc + corners, [False] * len(arc) + [True] * len(corners))
+        sign, angle, back = _turns(np.array([t1_dir, chord]), np.array([chord, t0_dir]), False, 1e-12)
+    sign = np.concatenate([np.sign(delta), sign])
+    angle = np.concatenate([np.abs(delta), angle])
+    back = np.concatenate([np.zeros(delta.shape, dtype=bool), back])  # the arc never turns back by π
+    small = angle <= atol  # turns below atol count as 0
+    sign, angle, back = np.where(small, 0, sign), np.where(small, 0.0, angle), back & ~small
+    return _turns_are_convex(sign, angle, back, np.arange(sign.size) >= delta.size)
 
 
 # ---------------------------------------------------------------------------------------------
@@ -240,18 +266,22 @@ def curve_is_convex(points, samples: int = 256, *, atol: float = 1e-12) -> bool:
 # ---------------------------------------------------------------------------------------------
 
 
-def _cubic_differences(points, what: str):
-    """a = Δb_0, b = Δ²b_0, c = Δ³b_0 of a planar curve of degree <= 3 (elevated to 3)."""
-    pts = _planar(points, f"for {what}")
+def _cubic_points(points, what: str) -> tuple[np.ndarray, float]:
+    """Control points of a planar curve of degree <= 3 elevated to a cubic, shape (4, 2), and s.
+
+    Fractions are kept (s = 1); floats are divided by a power of two s (see :func:`_planar`).
+    """
+    pts, s = _planar(points, f"for {what}")
     n = pts.shape[0] - 1
     if n > 3:
         raise ValueError(f"points must be those of a planar cubic (degree at most 3) for {what}; got degree {n}")
-    exact = pts.dtype == object
-    if not exact:
-        pts = pts.astype(float)
-    pts = bernstein.elevate(pts, 3 - n)
-    b0, b1, b2, b3 = pts
-    return b1 - b0, b2 - 2 * b1 + b0, b3 - 3 * b2 + 3 * b1 - b0, exact
+    return bernstein.elevate(pts, 3 - n), s
+
+
+def _cubic_differences(points, what: str):
+    """a = Δb_0, b = Δ²b_0, c = Δ³b_0 of :func:`_cubic_points`, whether they are exact, and s."""
+    (b0, b1, b2, b3), s = _cubic_points(points, what)
+    return b1 - b0, b2 - 2 * b1 + b0, b3 - 3 * b2 + 3 * b1 - b0, b0.dtype == object, s
 
 
 def _negligible(x, u, v, exact: bool) -> bool:
@@ -274,13 +304,16 @@ def inflection_quadratic(points) -> np.ndarray:
 
     ``A = b × c``, ``B = a × c``, ``C = a × b`` with ``a = Δb_0``, ``b = Δ²b_0``, ``c = Δ³b_0``
     (see the module docstring); a curve of lower degree is elevated to degree 3 first.
-    Exact (Fractions) for Fraction input.
+    Exact (Fractions) for Fraction input. The coefficients scale as the square of the
+    coordinates: above the float range a ``ValueError`` says so (below it they round to 0;
+    :func:`inflections` and the others decide on a scaled copy and are not affected).
 
     >>> inflection_quadratic([[1, 0], [1, 2], [2, 1], [0, 1]]).tolist()   # -2 (2t - 1)^2
     [-8.0, 8.0, -2.0]
     """
-    a, b, c, exact = _cubic_differences(points, "the inflection quadratic")
-    return np.array([_cross2(b, c), _cross2(a, c), _cross2(a, b)], dtype=object if exact else float)
+    a, b, c, exact, s = _cubic_differences(points, "the inflection quadratic")
+    coefficients = np.array([_cross2(b, c), _cross2(a, c), _cross2(a, b)], dtype=object if exact else float)
+    return coefficients if exact else _validate.finite_result("points", lambda: coefficients * s * s)  # those of points / s
 
 
 def _in_domain(values, all_real: bool) -> np.ndarray:
@@ -303,7 +336,8 @@ def inflections(points, *, all_real: bool = False) -> np.ndarray:
     >>> inflections([[0, 0], [1, 1], [2, -1], [3, 0]]).tolist()     # an S-curve
     [0.5]
     """
-    a, b, c, exact = _cubic_differences(points, "inflections")
+    all_real = _validate.flag(all_real, "all_real")
+    a, b, c, exact, _ = _cubic_differences(points, "inflections")
     A, B, C = _coefficients(a, b, c, exact)
     if A == 0:
         return _in_domain([] if B == 0 else [Fraction(-C) / B if exact else -C / B], all_real)
@@ -324,12 +358,17 @@ def curvature_sign_changes(points) -> np.ndarray:
     They are the real roots of ``x'y'' - y'x''``, whose Bernstein coefficients are products of
     those of the derivatives (:func:`cagd.bernstein.multiply`), found as roots of the power form
     and kept where the sign really changes: a double root is a touch, not an inflection.
-    Floats, sorted.
+    Floats, sorted. The degree n is at most :data:`MAX_SIGN_CHANGE_DEGREE` (``ValueError`` above).
 
     >>> curvature_sign_changes([[0, 0], [1, 1], [2, -1], [3, 0]]).tolist()   # an S-curve
     [0.5]
     """
-    b = _planar(points, "curvature_sign_changes", exact=False).astype(float)
+    b, _ = _planar(points, "curvature_sign_changes", exact=False)
+    if b.shape[0] - 1 > MAX_SIGN_CHANGE_DEGREE:
+        raise ValueError(
+            f"points must be those of a curve of degree at most {MAX_SIGN_CHANGE_DEGREE} for "
+            f"curvature_sign_changes (its power form has degree 2n - 3); got degree {b.shape[0] - 1}"
+        )
     if b.shape[0] < 3:
         return np.zeros(0)  # a point or a segment has no curvature to change sign
     d1, d2 = bernstein.derivative(b, 1), bernstein.derivative(b, 2)
@@ -351,16 +390,17 @@ def cusps(points, *, all_real: bool = False, rtol: float = 1e-9) -> np.ndarray:
     Crossing ``a + 2b t + c t^2 = 0`` (that is ``P'(t)/3 = 0``) with ``c`` gives
     ``a × c + 2t (b × c) = 0``: if ``b × c != 0`` the only candidate is
     ``t = -(a × c) / (2 b × c)``, kept if ``|P'(t)| <= rtol`` times the size of its terms
-    (exactly 0 for Fraction input). If ``b × c = 0`` there is a cusp only when all the cross
-    products vanish, i.e. the curve lies on a line; then the cusps are the real roots of the
-    scalar quadratic ``P'(t) · u`` (u along the line), where the curve turns back. A constant
-    curve (all points equal) has none. Sorted, as floats.
+    (exactly 0 for Fraction input; ``rtol`` is a tolerance >= 0). If ``b × c = 0`` there is a
+    cusp only when all the cross products vanish, i.e. the curve lies on a line; then the
+    cusps are the real roots of the scalar quadratic ``P'(t) · u`` (u along the line), where
+    the curve turns back. A constant curve (all points equal) has none. Sorted, as floats.
 
     >>> cusps([[0, 0], [1, 1], [0, 1], [1, 0]]).tolist()   # a cusp at t = 1/2
     [0.5]
     """
-    a, b, c, exact = _cubic_differences(points, "cusps")
-    rtol = float(_validate.real_number(rtol, "rtol"))
+    a, b, c, exact, _ = _cubic_differences(points, "cusps")
+    all_real = _validate.flag(all_real, "all_real")
+    rtol = _validate.tolerance(rtol, "rtol")
     A, B, C = _coefficients(a, b, c, exact)
     if A != 0:
         t = Fraction(-B) / (2 * A) if exact else -B / (2 * A)
@@ -389,6 +429,36 @@ def cusps(points, *, all_real: bool = False, rtol: float = 1e-9) -> np.ndarray:
     return _in_domain(roots, all_real)
 
 
+def _double_point(points, what: str, tol: float = 0.0):
+    """``(kind, u, disc)`` for the double point ``P(s) = P(t)`` of a planar cubic.
+
+    The method of :func:`self_intersection`: ``u = s + t = -(a × c)/(b × c)`` and
+    ``disc = (t - s)^2 = 4w - 3u^2``. ``kind`` is ``"none"`` (``b × c = 0``; u, disc None),
+    ``"cusp"`` (disc = 0), ``"crunode"`` (disc > 0, a real double point) or ``"acnode"``
+    (disc < 0). Zero is exact for Fractions; for floats a quantity counts as zero within its
+    rounding error, and also within ``tol``: ``|3 b × c| <= tol (3|a| + 3|b| + |c|)^2`` (the
+    cross product of the power coefficients 3b and c against their size) and
+    ``|disc| <= tol (1 + u^2)``. u and disc are floats.
+    """
+    a, b, c, exact, _ = _cubic_differences(points, what)
+    A, B, C = _coefficients(a, b, c, exact)
+    if not exact and abs(3 * A) <= tol * (3 * _norm(a) + 3 * _norm(b) + _norm(c)) ** 2:
+        A = 0
+    if A == 0:
+        return "none", None, None
+    if exact:
+        u, w = Fraction(-B) / A, 3 * Fraction(C) / A
+    else:
+        u, w = -B / A, 3 * C / A
+    disc = 4 * w - 3 * u * u
+    if exact:
+        zero = disc == 0
+    else:
+        zero = abs(disc) <= 16 * _EPS * (4 * abs(w) + 3 * u * u) + tol * (1 + u * u)
+    kind = "cusp" if zero else "crunode" if disc > 0 else "acnode"
+    return kind, float(u), float(disc)
+
+
 def self_intersection(points, *, all_real: bool = False):
     """The double point of a planar cubic: ``(s, t)`` with ``s < t`` and ``P(s) = P(t)``, or None.
 
@@ -414,21 +484,12 @@ def self_intersection(points, *, all_real: bool = False):
     >>> round(s, 12), round(t, 12)                                    # (1 -+ sqrt(0.6)) / 2
     (0.112701665379, 0.887298334621)
     """
-    a, b, c, exact = _cubic_differences(points, "self-intersection")
-    A, B, C = _coefficients(a, b, c, exact)
-    if A == 0:
+    all_real = _validate.flag(all_real, "all_real")
+    kind, u, disc = _double_point(points, "self-intersection")
+    if kind != "crunode":
         return None
-    if exact:
-        u = Fraction(-B) / A
-        w = 3 * Fraction(C) / A
-    else:
-        u, w = -B / A, 3 * C / A
-    disc = 4 * w - 3 * u * u
-    if disc <= 0 or (not exact and disc <= 16 * _EPS * (4 * abs(w) + 3 * u * u)):
-        return None
-    r = math.sqrt(float(disc))
-    uf = float(u)
-    s, t = (uf - r) / 2, (uf + r) / 2
+    r = math.sqrt(disc)
+    s, t = (u - r) / 2, (u + r) / 2
     if not all_real and not (0 <= s and t <= 1):
         return None
     return (s, t)

@@ -52,6 +52,9 @@ backward differences ``∇ p_n = p_n - p_(n-1)``. For instance
 Fraction control points (with Fraction or integer parameters) stay exact in
 :func:`gc0_join`, :func:`gc1_join`, :func:`gc2_join`, :func:`c1_next_point`,
 :func:`cr_next_points` and :func:`parametric_continuity` (pass ``tol=0`` for an exact verdict).
+The checks of :func:`join_continuity` and :func:`parametric_continuity` are made in a frame
+scaled by a power of two (exact): their verdicts are the same for copies scaled to coordinates
+near 1e+-200, and the lengths and curvatures they report scale with the curves.
 
 >>> import numpy as np
 >>> from cagd import splines
@@ -89,35 +92,19 @@ __all__ = [
 ]
 
 
+#: The most numbers :func:`parametric_continuity` reports: ``jumps`` has (joins) x (r + 1).
+MAX_JUMPS = 10_000_000
+
+
 # ---------------------------------------------------------------------------------------------
-# Private checkers
+# Private checkers (the general ones are in cagd._validate)
 # ---------------------------------------------------------------------------------------------
-
-
-def _real(value, name: str, *, positive: bool = False):
-    """A real number (int, Fraction, float, numpy scalar), finite; ``> 0`` if ``positive``."""
-    if isinstance(value, np.ndarray) and value.ndim == 0:
-        value = value.item()
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a real number, got {value!r}")
-    if not isinstance(value, numbers.Rational) and not math.isfinite(value):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    if positive and not value > 0:
-        raise ValueError(f"{name} must be > 0, got {value!r}")
-    return value
-
-
-def _tolerance(tol) -> float:
-    tol = _real(tol, "tol")
-    if tol < 0:
-        raise ValueError(f"tol must be >= 0, got {tol!r}")
-    return float(tol)
 
 
 def _curve(value, name: str) -> np.ndarray:
     """Control points of a curve in R^d, d >= 2: shape (n+1, d); Fractions are kept."""
     arr = _validate.coefficients(value, name, exact=True)
-    if arr.ndim != 2 or arr.shape[1] < 2:
+    if arr.ndim != 2 or arr.shape[1] < 2:  # the only check beyond coefficients: d >= 2
         raise ValueError(
             f"{name} must be the control points of a curve, shape (n+1, d) with d >= 2 "
             f"(tangent, curvature and GC joins need a plane or space); got shape {arr.shape}"
@@ -163,12 +150,20 @@ def _knots(knots) -> np.ndarray:
             "knots must be a 1-D sequence u_0 < u_1 < ... < u_m with at least two knots; "
             f"got an array of shape {u.shape}"
         )
-    for i in range(1, u.shape[0]):
-        if not u[i] > u[i - 1]:
-            raise ValueError(
-                "knots must be strictly increasing (u_0 < u_1 < ... < u_m); "
-                f"knots[{i}] = {u[i]} is not greater than knots[{i - 1}] = {u[i - 1]}"
-            )
+    bad = np.flatnonzero(~(u[1:] > u[:-1]))
+    if bad.size:
+        i = int(bad[0]) + 1
+        raise ValueError(
+            "knots must be strictly increasing (u_0 < u_1 < ... < u_m); "
+            f"knots[{i}] = {u[i]} is not greater than knots[{i - 1}] = {u[i - 1]}"
+        )
+    with np.errstate(over="ignore"):
+        overflow = u.dtype != object and not np.all(np.isfinite(np.diff(u)))
+    if overflow:
+        raise ValueError(
+            "knots must have interval lengths u_(i+1) - u_i within the float range (about 1.8e308); "
+            f"got knots from {u[0]} to {u[-1]}"
+        )
     return u
 
 
@@ -257,16 +252,16 @@ def gc1_join(p, alpha, *, m: int | None = None) -> np.ndarray:
     [[2.0, 1.0], [2.5, 1.5]]
     """
     p = _curve(p, "p")
-    alpha = _real(alpha, "alpha", positive=True)
+    alpha = _validate.positive_number(alpha, "alpha", exact=True)
     n = p.shape[0] - 1
     a_n = _last_edge(p, "GC1")
     m = _next_degree(m, n, 1, "GC1")
     if _exact_mode(p, alpha):
-        scale = Fraction(alpha) * Fraction(n, m)
+        scale = alpha * Fraction(n, m)
     else:
         p, a_n, scale = p.astype(float), a_n.astype(float), float(alpha) * n / m
     q0 = p[-1]
-    return np.stack([q0, q0 + scale * a_n])
+    return _validate.finite_result("p and alpha", lambda: np.stack([q0, q0 + scale * a_n]))
 
 
 def gc2_join(p, alpha, eta, *, m: int | None = None) -> np.ndarray:
@@ -291,25 +286,27 @@ def gc2_join(p, alpha, eta, *, m: int | None = None) -> np.ndarray:
     [[2.0, 1.0], [3.0, 1.0], [4.0, 0.0]]
     """
     p = _curve(p, "p")
-    alpha = _real(alpha, "alpha", positive=True)
-    eta = _real(eta, "eta")
+    alpha = _validate.positive_number(alpha, "alpha", exact=True)
+    eta = _validate.real_number(eta, "eta", exact=True)
     n = p.shape[0] - 1
     a_n = _last_edge(p, "GC2")
     m = _next_degree(m, n, 2, "GC2")
     a_prev = p[-2] - p[-3] if n >= 2 else np.zeros_like(a_n)
     if _exact_mode(p, alpha, eta):
-        alpha, eta = Fraction(alpha), Fraction(eta)
         first = alpha * Fraction(n, m)
         beta = alpha**2 * Fraction(n * (n - 1), m * (m - 1))
     else:
         p, a_n, a_prev = p.astype(float), a_n.astype(float), a_prev.astype(float)
         alpha, eta = float(alpha), float(eta)
         first = alpha * n / m
-        beta = alpha**2 * (n * (n - 1)) / (m * (m - 1))
+        beta = alpha * alpha * (n * (n - 1)) / (m * (m - 1))  # alpha**2 raises OverflowError for floats
     q0 = p[-1]
-    q1 = q0 + first * a_n
-    q2 = q1 - beta * a_prev + eta * a_n
-    return np.stack([q0, q1, q2])
+
+    def points():
+        q1 = q0 + first * a_n
+        return np.stack([q0, q1, q1 - beta * a_prev + eta * a_n])
+
+    return _validate.finite_result("p, alpha and eta", points)
 
 
 @dataclass(frozen=True)
@@ -374,7 +371,9 @@ def join_continuity(p, q, *, tol: float = 1e-9, du0=1.0, du1=1.0) -> JoinReport:
 
     Quantities are compared relatively: ``|a - b| <= tol max(s, |a|, |b|)``, with ``s`` the
     spread of the control points around the join (scaled to the quantity's units), and the
-    unit tangents with ``|T_p - T_q| <= tol``.
+    unit tangents with ``|T_p - T_q| <= tol``. Computed for ``p / s``, ``q / s`` (s a power
+    of two) with the intervals divided by the shorter one: ``gap`` and the curvatures are
+    scaled back (by s and 1/s), the verdicts, tangents, binormals, alpha and eta need not be.
 
     >>> r = join_continuity([[0, 0], [1, 1], [2, 1]], [[2, 1], [3, 1], [4, 0]])
     >>> r.C2, r.GC2, r.curvature_p == r.curvature_q
@@ -386,28 +385,33 @@ def join_continuity(p, q, *, tol: float = 1e-9, du0=1.0, du1=1.0) -> JoinReport:
     q = _curve(q, "q").astype(float)
     if p.shape[1] != q.shape[1]:
         raise ValueError(f"p and q must have the same dimension d; got {p.shape[1]} and {q.shape[1]}")
-    tol = _tolerance(tol)
-    du0 = float(_real(du0, "du0", positive=True))
-    du1 = float(_real(du1, "du1", positive=True))
+    tol = _validate.tolerance(tol)
+    du0 = float(_validate.positive_number(du0, "du0"))
+    du1 = float(_validate.positive_number(du1, "du1"))
+    scale = _validate.power_of_two_scale(np.vstack([p, q]))
+    p, q = p / scale, q / scale  # exact; products of coordinates stay in range
     n, m = p.shape[0] - 1, q.shape[0] - 1
     dp = [bernstein.derivative(p, k)[-1] for k in range(3)]
     dq = [bernstein.derivative(q, k)[0] for k in range(3)]
-    spread = max(_norm(x - p[-1]) for x in np.vstack([p, q]))
+    spread = float(np.max(np.linalg.norm(np.vstack([p, q]) - p[-1], axis=1)))
     s = spread if spread > 0 else 1.0
-    short = min(du0, du1)
+    # P^(k)(1)/du0^k = Q^(k)(0)/du1^k, both sides times short^k: factors <= 1, no overflow
+    w0, w1 = min(du0, du1) / du0, min(du0, du1) / du1
 
-    gap = _norm(dq[0] - dp[0])
+    gap = _norm(dq[0] - dp[0]) * scale
     c0 = _agree(dp[0], dq[0], tol, s)
-    c1 = c0 and _agree(dp[1] / du0, dq[1] / du1, tol, s / short)
-    c2 = c1 and _agree(dp[2] / du0**2, dq[2] / du1**2, tol, s / short**2)
+    c1 = c0 and _agree(dp[1] * w0, dq[1] * w1, tol, s)
+    c2 = c1 and _agree(dp[2] * w0**2, dq[2] * w1**2, tol, s)
 
     regular_p, regular_q = _norm(dp[1]) > tol * s, _norm(dq[1]) > tol * s
     tangent_p = tangent_q = curvature_p = curvature_q = binormal_p = binormal_q = None
     kvec_p = kvec_q = None
     if regular_p:
         tangent_p, curvature_p, kvec_p, binormal_p = _frame(dp[1], dp[2], tol)
+        curvature_p /= scale
     if regular_q:
         tangent_q, curvature_q, kvec_q, binormal_q = _frame(dq[1], dq[2], tol)
+        curvature_q /= scale
     gc1 = bool(c0 and regular_p and regular_q and _norm(tangent_p - tangent_q) <= tol)
     gc2 = bool(gc1 and _agree(kvec_p, kvec_q, tol, 1.0 / s))
     alpha = _norm(dq[1]) / _norm(dp[1]) if regular_p and regular_q else None
@@ -415,7 +419,7 @@ def join_continuity(p, q, *, tol: float = 1e-9, du0=1.0, du1=1.0) -> JoinReport:
     if gc2 and m >= 2:
         a_n = p[-1] - p[-2]
         a_prev = p[-2] - p[-3] if n >= 2 else np.zeros_like(a_n)
-        beta = alpha**2 * (n * (n - 1)) / (m * (m - 1))
+        beta = alpha * alpha * (n * (n - 1)) / (m * (m - 1))
         eta = float(np.dot(q[2] - q[1] + beta * a_prev, a_n) / np.dot(a_n, a_n))
     return JoinReport(
         C0=bool(c0), C1=bool(c1), C2=bool(c2), GC1=gc1, GC2=gc2, gap=gap,
@@ -431,11 +435,16 @@ def join_continuity(p, q, *, tol: float = 1e-9, du0=1.0, du1=1.0) -> JoinReport:
 
 def _ratio(p: np.ndarray, du0, du1):
     """rho = du1/du0 and the points in the arithmetic they call for (exact or float)."""
-    du0 = _real(du0, "du0", positive=True)
-    du1 = _real(du1, "du1", positive=True)
+    du0 = _validate.positive_number(du0, "du0", exact=True)
+    du1 = _validate.positive_number(du1, "du1", exact=True)
     if _exact_mode(p, du0, du1):
-        return p, Fraction(du1) / Fraction(du0)
-    return p.astype(float), float(du1) / float(du0)
+        return p, du1 / du0
+    rho = float(du1) / float(du0)
+    if not math.isfinite(rho) or rho == 0:
+        raise ValueError(
+            f"du1/du0 must be a ratio within the float range; got du0 = {du0!r}, du1 = {du1!r}"
+        )
+    return p.astype(float), rho
 
 
 def c1_next_point(p, du0, du1) -> np.ndarray:
@@ -456,7 +465,7 @@ def c1_next_point(p, du0, du1) -> np.ndarray:
     if a.shape[0] < 2:
         raise ValueError("p must have degree n >= 1 (at least two control points) for a C1 join")
     a, rho = _ratio(a, du0, du1)
-    return a[-1] + rho * (a[-1] - a[-2])
+    return _validate.finite_result("p, du0 and du1", lambda: a[-1] + rho * (a[-1] - a[-2]))
 
 
 def cr_next_points(p, du0, du1, r: int) -> np.ndarray:
@@ -487,8 +496,32 @@ def cr_next_points(p, du0, du1, r: int) -> np.ndarray:
             f"and the next segment has only n + 1 = {n + 1} control points; got r = {r}"
         )
     a, rho = _ratio(a, du0, du1)
-    levels = bernstein.de_casteljau(a, 1 + rho)
+    # q_k = b^(k)_(n-k) depends on p_(n-k), ..., p_n only: de Casteljau on the last r + 1 points
+    levels = _validate.finite_result("p, du0 and du1", lambda: bernstein.de_casteljau(a[n - r :], 1 + rho))
     return np.stack([levels[k][-1] for k in range(r + 1)])
+
+
+def _float_or_inf(k: int) -> float:
+    """A positive integer as a float, inf beyond the float range."""
+    return float(k) if k.bit_length() <= 1023 else math.inf
+
+
+def _largest(x: np.ndarray) -> np.ndarray:
+    """Per join (the first axis), the largest |x| over the rest (exact for Fractions)."""
+    return np.max(np.abs(x.reshape(x.shape[0], -1)), axis=1)
+
+
+def _points_axes(w: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """One number per join, shaped to multiply the points of that join (axes 2 and beyond)."""
+    return w.reshape(w.shape + (1,) * (points.ndim - 2))
+
+
+def _unscaled_jumps(jump, factor, short, k: int, exact: bool):
+    """``jump * factor / short**k``: back in the caller's units (inf beyond the float range)."""
+    if exact:
+        return jump * factor / short**k
+    with np.errstate(over="ignore", under="ignore", divide="ignore", invalid="ignore"):
+        return np.where(jump == 0, 0.0, jump * factor / short**k)
 
 
 @dataclass(frozen=True)
@@ -519,7 +552,10 @@ def parametric_continuity(segments, knots, r: int, *, tol: float = 1e-9) -> Spli
     They agree when their difference (largest coordinate) is at most
     ``tol max(s/Δu^k, |left|, |right|)``, ``s`` the spread of the two segments' control points
     around the joint and ``Δu`` the shorter interval. Fraction segments with Fraction (or
-    integer) knots are compared exactly; ``tol=0`` asks for exact equality.
+    integer) knots are compared exactly; ``tol=0`` asks for exact equality. Float segments
+    are compared in a frame scaled by a power of two, so the verdicts hold for coordinates
+    and knots near 1e+-200; a jump beyond the float range is reported as inf. ``jumps`` has
+    one entry per interior knot and order: at most :data:`MAX_JUMPS` (``ValueError`` above).
 
     >>> p = [[0, 0], [1, 2], [3, 2], [4, 0]]
     >>> q = np.vstack([cr_next_points(p, 1, 2, 2), [[9.0, 1.0]]])
@@ -529,27 +565,34 @@ def parametric_continuity(segments, knots, r: int, *, tol: float = 1e-9) -> Spli
     """
     segs, u = _spline(segments, knots)
     r = _validate.nonnegative_int(r, "r")
-    tol = _tolerance(tol)
-    exact = u.dtype == object and all(s.dtype == object for s in segs)
+    tol = _validate.tolerance(tol)
+    joins, n = len(segs) - 1, segs[0].shape[0] - 1
+    _validate.result_size(joins * (r + 1), "r", limit=MAX_JUMPS, what="jumps (joins times r + 1)")
+    exact = u.dtype == object and all(sg.dtype == object for sg in segs)
+    segs = np.stack(segs)  # (segments, n + 1) + shape of a point: every join at once
+    scale = 1
     if not exact:
-        segs, u = [s.astype(float) for s in segs], u.astype(float)
+        segs, u = segs.astype(float), u.astype(float)
+        scale = _validate.power_of_two_scale(segs)
+        segs = segs / scale  # exact; the verdicts are scale-invariant
     du = u[1:] - u[:-1]
-    joins = len(segs) - 1
     jumps = np.zeros((joins, r + 1), dtype=object if exact else float)
     orders = np.full(joins, r, dtype=int)
-    for i in range(joins):
-        left, right = segs[i], segs[i + 1]
-        spread = max(abs(x) for x in np.ravel(np.concatenate([left, right]) - left[-1]))
-        short = min(du[i], du[i + 1])
-        broken = False
-        for k in range(r + 1):
-            a = np.atleast_1d(bernstein.derivative(left, k)[-1] / du[i] ** k)
-            b = np.atleast_1d(bernstein.derivative(right, k)[0] / du[i + 1] ** k)
-            jump = max(abs(x) for x in a - b)
-            size = max([spread / short**k] + [abs(x) for x in a] + [abs(x) for x in b])
-            jumps[i, k] = jump
-            if not broken and jump > tol * size:  # the first order that fails settles it
-                orders[i], broken = k - 1, True
+    broken = np.zeros(joins, dtype=bool)
+    left, right = segs[:-1], segs[1:]
+    spread = _largest(np.concatenate([left, right], axis=1) - left[:, -1:])
+    # both sides times short^k / (n!/(n-k)!): the factors short/du are <= 1 (no overflow)
+    short = np.minimum(du[:-1], du[1:])
+    w_left, w_right = _points_axes(short / du[:-1], left), _points_axes(short / du[1:], right)
+    for k in range(min(r, n) + 1):  # derivatives of order > n vanish on both sides: no jump
+        factor = math.perm(n, k) if exact else _float_or_inf(math.perm(n, k))  # n!/(n-k)!, shared
+        a, b = left[:, -1] * w_left**k, right[:, 0] * w_right**k  # left holds the k-th differences
+        jump = _largest(a - b)
+        size = np.maximum(np.maximum(spread / factor, _largest(a)), _largest(b))
+        jumps[:, k] = _unscaled_jumps(jump, factor * scale, short, k, exact)
+        fails = ~broken & (jump > tol * size)  # the first order that fails settles it
+        orders[fails], broken = k - 1, broken | fails
+        left, right = np.diff(left, axis=1), np.diff(right, axis=1)
     return SplineContinuity(r=r, orders=orders, jumps=jumps)
 
 
@@ -578,9 +621,13 @@ def evaluate_spline(segments, knots, u) -> np.ndarray:
     flat = u.reshape(-1)
     index = np.clip(np.searchsorted(knots, flat, side="right") - 1, 0, len(segs) - 1)
     t = (flat - knots[index]) / (knots[index + 1] - knots[index])
+    # sum_j p^(i)_j B_j^n(t) for every u at once (t is in [0, 1]: a convex combination, stable),
+    # in blocks of about a million numbers
+    stacked, n = np.stack(segs), segs[0].shape[0] - 1
     out = np.empty(flat.shape + segs[0].shape[1:])
-    for i, seg in enumerate(segs):
-        mask = index == i
-        if np.any(mask):
-            out[mask] = bernstein.evaluate(seg, t[mask])
+    block = max(1, 2**20 // stacked[0].size)
+    for lo in range(0, flat.size, block):
+        at = slice(lo, lo + block)
+        weights = bernstein.basis(n, np.arange(n + 1), t[at, None])
+        out[at] = np.einsum("kj,kj...->k...", weights, stacked[index[at]])
     return out.reshape(u.shape + segs[0].shape[1:])

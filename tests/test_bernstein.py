@@ -571,3 +571,14 @@ def test_cubic_hermite_for_points(p0_row, rest):
     scale = 1 + np.abs(np.concatenate([p0, p1, d0, d1])).max()
     np.testing.assert_allclose(d[0], d0, atol=16 * EPS * scale)
     np.testing.assert_allclose(d[-1], d1, atol=16 * EPS * scale)
+
+
+@SETTINGS
+@given(scalar_polys(max_degree=10), st.one_of(st.floats(2.0, 1e6), st.floats(-1e6, -1.0)))
+def test_evaluate_far_outside_meets_the_backward_error_bound(a, t):
+    # far outside [0, 1] evaluate switches to the power form in t (or in 1 - t): the error
+    # stays within the bound of the Bernstein sum, and a degree-deficient p loses nothing
+    assert_close_to_exact(bernstein.evaluate(a, t), exact_value(list(a), t), a, t, factor=8)
+    n = len(a) - 1
+    line = np.arange(n + 1.0)  # p(t) = n t to a few ulps, although its terms are near (2|t|)^n
+    assert float(bernstein.evaluate(line, t)) == pytest.approx(n * t, rel=4 * EPS, abs=0)

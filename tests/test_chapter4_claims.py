@@ -640,17 +640,17 @@ def test_C4_6_grid_codes_follow_SHAPES():
 
 
 def test_C4_bad_input_is_refused_by_name():
-    with pytest.raises(ValueError, match=r"lam must be positive \(a tangent length\); got 0"):
+    with pytest.raises(ValueError, match=r"lam must be > 0 \(a tangent length\), got 0"):
         circle.classify(0.0, 1.0)
-    with pytest.raises(ValueError, match=r"mu must be positive"):
+    with pytest.raises(ValueError, match=r"mu must be > 0"):
         circle.classify(1.0, -2.0)
     with pytest.raises(ValueError, match=r"lam must be finite"):
         circle.classify(float("nan"), 1.0)
     with pytest.raises(ValueError, match=r"mu must be finite"):
         circle.tangent_cubic(1.0, float("inf"))
-    with pytest.raises(TypeError, match=r"lam must contain real numbers"):
+    with pytest.raises(TypeError, match=r"lam must be a real number, got '0.5'"):
         circle.quarter_circle_cubic("0.5")
-    with pytest.raises(ValueError, match=r"lam must be a single real number"):
+    with pytest.raises(TypeError, match=r"lam must be a single real number, got a list"):
         circle.quarter_circle_cubic([0.5, 0.6])
     with pytest.raises(ValueError, match=r"lam must be finite"):
         circle.radial_error(float("nan"), 0.5)
@@ -664,12 +664,15 @@ def test_C4_bad_input_is_refused_by_name():
         circle.classification_grid([1.0], [1.0], method="guess")
     with pytest.raises(ValueError, match=r"lams and mus must be positive"):
         circle.classification_grid([0.0, 1.0], [1.0], method="curve")
-    with pytest.raises(ValueError, match=r"lam must be positive"):
+    with pytest.raises(ValueError, match=r"lams and mus must be positive"):
         circle.classification_grid([0.0, 1.0], [1.0])
-    with pytest.raises(ValueError, match=r"points must be the control points of a planar cubic, shape \(4, 2\); got shape \(3, 2\)"):
-        circle.classify_curve([[0, 0], [1, 1], [2, 0]])
-    with pytest.raises(ValueError, match=r"points must be the control points of a planar cubic"):
+    with pytest.raises(ValueError, match=r"points must be those of a planar cubic \(degree at most 3\) for classify_curve; got degree 4"):
+        circle.classify_curve(np.zeros((5, 2)))
+    with pytest.raises(ValueError, match=r"points must be points in the plane, shape \(n\+1, 2\) for the singular point; got shape \(4, 3\)"):
         circle.singular_point(np.zeros((4, 3)))
+    # a curve of lower degree is elevated, as in cagd.planar: a parabola is an ordinary arc
+    assert circle.classify_curve([[0, 0], [1, 1], [2, 0]]) == "ordinary"
+    assert circle.singular_point([[0, 0], [1, 1], [2, 0]])[0] == "none"
 
 
 def test_C4_1_one_slider_step_from_lambda0_costs_thirty_times_the_error():

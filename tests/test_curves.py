@@ -720,7 +720,7 @@ def test_integer_argument_errors():
         curves.bezier_basis(-1, 0.5)
     with pytest.raises(ValueError, match=r"samples must be at least 2, got 1"):
         planar.curve_is_convex(b, samples=1)
-    with pytest.raises(ValueError, match=r"rtol must be >= 0, got -1.0"):
+    with pytest.raises(ValueError, match=r"rtol must be >= 0 \(a tolerance\), got -1.0"):
         planar.polygon_is_convex(b, rtol=-1)
 
 

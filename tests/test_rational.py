@@ -608,7 +608,7 @@ def test_S3_bad_weights_are_refused_by_name(func, case):
 
 
 def test_S3_bad_points_parameters_and_arguments():
-    with pytest.raises(ValueError, match=r"points must be control points of shape \(n\+1, d\); got shape \(3,\)"):
+    with pytest.raises(ValueError, match=r"points must be control points of shape \(n\+1, d\); got an array of shape \(3,\)"):
         rational.evaluate([0.0, 1.0, 2.0], [1, 1, 1], 0.5)
     with pytest.raises(ValueError, match=r"points must be finite"):
         rational.evaluate([[0.0, float("nan")], [1.0, 1.0]], [1, 1], 0.5)
@@ -618,15 +618,17 @@ def test_S3_bad_points_parameters_and_arguments():
         rational.RationalCurve([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0]])(0.5)  # w(t) = 1 - 2t
     with pytest.raises(ValueError, match=r"a must be less than b"):
         rational.restrict(P3, [1, 1, 1], 0.5, 0.5)
-    with pytest.raises(ValueError, match=r"a must be a single real number"):
+    with pytest.raises(TypeError, match=r"a must be a single real number, got a list"):
         rational.restrict(P3, [1, 1, 1], [0.0, 0.1], 0.5)
-    with pytest.raises(ValueError, match=r"c must be positive"):
+    with pytest.raises(ValueError, match=r"a must be a single real number; got an array of shape \(2,\)"):
+        rational.restrict(P3, [1, 1, 1], np.array([0.0, 0.1]), 0.5)
+    with pytest.raises(ValueError, match=r"c must be > 0"):
         rational.scale_weights([1, 2, 3], 0.0)
-    with pytest.raises(ValueError, match=r"c must be positive"):
+    with pytest.raises(ValueError, match=r"c must be > 0"):
         rational.scale_weights([1, 2, 3], -1.0)
-    with pytest.raises(ValueError, match=r"rho must be positive"):
+    with pytest.raises(ValueError, match=r"rho must be > 0"):
         rational.reparametrize([1, 2, 3], -2.0)
-    with pytest.raises(ValueError, match=r"rho must be positive"):
+    with pytest.raises(ValueError, match=r"rho must be > 0"):
         rational.mobius(0.5, 0.0)
     with pytest.raises(ValueError, match=r"n must be a non-negative integer"):
         rational.basis(-1, [1.0], 0.5)
@@ -672,9 +674,9 @@ def test_C4_5_theta_out_of_range_is_refused(theta):
 def test_C4_5_theta_must_be_a_finite_number():
     with pytest.raises(ValueError, match=r"theta must be finite"):
         rational.circular_arc(float("nan"))
-    with pytest.raises(ValueError, match=r"theta must be a single real number"):
+    with pytest.raises(TypeError, match=r"theta must be a single real number, got a list"):
         rational.circular_arc([0.1, 0.2])
-    with pytest.raises(TypeError, match=r"theta must contain real numbers"):
+    with pytest.raises(TypeError, match=r"theta must be a real number, got '0.1'"):
         rational.circular_arc("0.1")
 
 

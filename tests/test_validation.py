@@ -338,3 +338,117 @@ def test_certify_positive_wants_a_scalar_polynomial():
     with pytest.raises(ValueError, match=r"coefficients must be a scalar polynomial, shape \(n\+1,\); got \(3, 2\)"):
         positivity.certify_positive(np.ones((3, 2)))
 
+
+
+# ---------------------------------------------------------------------------------------------
+# Flags and Hermite data: bool is refused as a number, and only bool is a flag
+# ---------------------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", ["p0", "p1", "d0", "d1"])
+def test_cubic_hermite_refuses_booleans_by_name(name):
+    data = {"p0": 0.0, "p1": 1.0, "d0": 0.0, "d1": 0.0, name: True}
+    with pytest.raises(TypeError, match=rf"^{name} must be a real number or a point, got a boolean True"):
+        bernstein.cubic_hermite(**data)
+
+
+@pytest.mark.parametrize(
+    "func",
+    [
+        lambda v: operator.coefficients(np.exp, 3, exact=v),
+        lambda v: operator.operator_matrix(3, exact=v),
+        lambda v: operator.iterate(np.exp, 3, 2, exact=v),
+        lambda v: operator.kelisky_rivlin_limit(np.exp, 3, exact=v),
+        lambda v: operator.kosmak_coefficients(np.exp, 3, exact=v),
+    ],
+)
+@pytest.mark.parametrize("value", ["yes", 1, 0, None])
+def test_exact_must_be_a_flag(func, value):
+    with pytest.raises(TypeError, match=r"^exact must be True or False, got "):
+        func(value)
+
+
+@pytest.mark.parametrize("value", ["yes", 1, None])
+def test_strict_must_be_a_flag(value):
+    with pytest.raises(TypeError, match=r"^strict must be True or False, got "):
+        positivity.quadratic_is_positive([1.0, 0.0, 1.0], strict=value)
+
+
+def test_certify_positive_caps_its_work():
+    with pytest.raises(ValueError, match=r"^max_elevations = 100000 asks for about .* operations at degree 2, above the limit"):
+        positivity.certify_positive([1.0, -0.5, 1.0], 100_000)
+
+
+def test_basis_degree_must_be_below_2_to_the_53():
+    with pytest.raises(ValueError, match=r"^n must be below 2\^53 = 9007199254740992 .* got 9007199254740992"):
+        bernstein.basis(2**53, 0, 0.5)
+
+
+# -- the shared layer itself (cagd._validate) ----------------------------------------------
+
+def test_power_of_two_scale_never_overflows_and_is_exact():
+    from cagd import _validate
+
+    for biggest in (1.7976931348623157e308, 4e307, 3.0, 1.0, 5e-324, 1e-310):
+        s = _validate.power_of_two_scale(np.array([biggest, -biggest / 3]))
+        assert math.isfinite(s) and math.frexp(s)[0] == 0.5  # a power of two
+        assert 1 <= biggest / s < 2
+    assert _validate.power_of_two_scale(np.zeros(3)) == 1.0
+
+
+def test_scaled_verdicts_hold_at_the_top_of_the_float_range():
+    from cagd import planar
+
+    arch = np.array([[0.0, 0.0], [0.2, 1.0], [0.8, 1.0], [1.0, 0.0]])
+    assert planar.polygon_is_convex(arch * 4e307) == planar.polygon_is_convex(arch) is True
+
+
+def test_exact_numbers_beyond_the_float_range_are_named():
+    from fractions import Fraction
+
+    from cagd import _validate, bernstein
+
+    with pytest.raises(ValueError, match=r"^t must be within the float range"):
+        _validate.parameters([Fraction(10**400)], "t")
+    with pytest.raises(ValueError, match=r"^weights must be within the float range"):
+        _validate.positive_weights([Fraction(10**400), 1])
+    with pytest.raises(ValueError, match=r"^t must be within the float range"):
+        bernstein.evaluate([1.0, 2.0], Fraction(10**400))
+
+
+@pytest.mark.parametrize("value", [[True, 1.0], [[1.0, 2.0], [False, 3.0]], (1, True)])
+def test_booleans_mixed_into_lists_are_refused(value):
+    from cagd import _validate
+
+    with pytest.raises(TypeError, match=r"^x must contain real numbers, got booleans"):
+        _validate.finite_array(value, "x")
+
+
+def test_weights_are_positive_says_no_to_booleans_and_never_raises():
+    from cagd import _validate
+
+    assert _validate.weights_are_positive([1.0, 2.0]) is True
+    for junk in ([True, True], np.array([True, True]), [1.0, True], None, {"w": 1}, [[1, 2], [3]], "12", [1, np.nan]):
+        assert _validate.weights_are_positive(junk) is False
+
+
+def test_work_caps_name_the_argument():
+    from cagd import _validate
+
+    _validate.work(_validate.FLOAT_WORK_LIMIT, "n", "operations", False)  # at the cap: allowed
+    with pytest.raises(ValueError, match=r"^n asks for about .* above the limit .* floating-point"):
+        _validate.work(_validate.FLOAT_WORK_LIMIT + 1, "n", "operations", False)
+    with pytest.raises(ValueError, match=r"exact \(Fraction\)"):
+        _validate.work(_validate.EXACT_WORK_LIMIT + 1, "n", "operations", True)
+
+
+def test_flag_and_positive_number():
+    from cagd import _validate
+
+    assert _validate.flag(np.bool_(True), "exact") is True
+    for bad in (1, "yes", None):
+        with pytest.raises(TypeError, match=r"^exact must be True or False"):
+            _validate.flag(bad, "exact")
+    assert _validate.positive_number(2, "lam") == 2.0
+    with pytest.raises(ValueError, match=r"^lam must be > 0 \(a length\), got 0"):
+        _validate.positive_number(0, "lam", what=" (a length)")
