@@ -41,6 +41,7 @@ serve:
 bench: install
 	$(PY) benchmarks/bench_evaluate.py
 	$(PY) benchmarks/bench_curves.py
+	$(PY) benchmarks/bench_triangles.py
 	$(PY) benchmarks/bench_import.py
 
 clean:

@@ -11,10 +11,36 @@ planar      planar curves: convex polygons and curves, inflections, cusps, loops
 splines     geometric joins (GC0-GC2) and C^r splines of Bézier segments over knots
 rational    rational Bézier curves: weights, homogeneous form, Farin points, exact arcs
 circle      the quarter-circle study and the shape classification of planar cubics
+barycentric area (barycentric) coordinates w.r.t. a triangle, the 7 sign regions, change of
+            the coordinate triangle
+triangular  Bézier triangular patches and B-nets: basis, evaluation, de Casteljau, tangent
+            planes, subdivision, degree elevation; the Bernstein operator on a triangle
 plot        Bokeh figures of the book (imports bokeh; the modules above need numpy only)
 """
 
-from . import bernstein, circle, curves, operator, planar, positivity, rational, splines
+from . import (
+    barycentric,
+    bernstein,
+    circle,
+    curves,
+    operator,
+    planar,
+    positivity,
+    rational,
+    splines,
+    triangular,
+)
 
-__all__ = ["bernstein", "circle", "curves", "operator", "planar", "positivity", "rational", "splines"]
+__all__ = [
+    "barycentric",
+    "bernstein",
+    "circle",
+    "curves",
+    "operator",
+    "planar",
+    "positivity",
+    "rational",
+    "splines",
+    "triangular",
+]
 __version__ = "0.1.0"
