@@ -176,7 +176,6 @@ def best_time(func, *, budget: float, min_repeats: int, max_repeats: int, min_re
 def run_case(b, t, exact, *, max_mem_bytes, timing):
     """Time the three methods on control points b (n+1, 2) and parameters t; measure errors."""
     n = b.shape[0] - 1
-    k = len(exact)
     curve = bezier.Curve(np.asfortranarray(b.T), degree=n)  # nodes are (d, n+1)
     funcs = {
         "cagd": lambda: bernstein.evaluate(b, t),
@@ -184,28 +183,32 @@ def run_case(b, t, exact, *, max_mem_bytes, timing):
         "bezier": lambda: curve.evaluate_multi(t),
     }
     m = Fraction(float(np.max(np.abs(b))))
-    ulp_m = Fraction(float(np.spacing(float(m))))
     result = {"degree": n, "points": t.size, "max_abs_b": float(m)}
     for name in METHODS:
         if name == "decasteljau" and decasteljau_bytes(n, t.size) > max_mem_bytes:
             result[name] = {"skipped": f"needs ~{decasteljau_bytes(n, t.size) / 1e9:.1f} GB"}
             continue
-        seconds, repeats, loops, value = best_time(funcs[name], **timing)
-        value = np.asarray(value)
-        if name == "bezier":
-            value = value.T  # (d, N) -> (N, d)
-        assert value.shape == (t.size, 2), (name, value.shape)
-        err = max_error(value[:k], exact)
-        result[name] = {
-            "seconds": seconds,
-            "repeats": repeats,
-            "loops": loops,
-            "max_error": float(err),
-            "error_ulps": float(err / ulp_m),
-            "relative_error": float(err / m) if m else float(err),
-        }
-        del value
+        # bezier returns (d, N): its values are transposed to (N, d)
+        result[name] = timed(funcs[name], exact, m, timing, shape=(t.size, 2), transpose=name == "bezier")
     return result
+
+
+def timed(func, exact, m: Fraction, timing: dict, *, shape: tuple, transpose: bool = False) -> dict:
+    """The best time of ``func`` and the largest error of its first ``len(exact)`` rows against
+    the exact values, also in ulps of ``m`` (the largest coordinate; shared with bench_triangles.py)."""
+    seconds, repeats, loops, value = best_time(func, **timing)
+    value = np.asarray(value).T if transpose else np.asarray(value)
+    assert value.shape == shape, value.shape
+    err = max_error(value[: len(exact)], exact)
+    ulp_m = Fraction(float(np.spacing(float(m))))
+    return {
+        "seconds": seconds,
+        "repeats": repeats,
+        "loops": loops,
+        "max_error": float(err),
+        "error_ulps": float(err / ulp_m),
+        "relative_error": float(err / m) if m else float(err),
+    }
 
 
 def machine_lines() -> list[str]:

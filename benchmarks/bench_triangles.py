@@ -47,7 +47,7 @@ for _path in (_REPO_ROOT, _HERE):
 
 import bezier  # noqa: E402
 
-from bench_evaluate import best_time, max_error, ms, print_header, timing_settings  # noqa: E402
+from bench_evaluate import max_error, ms, print_header, timed, timing_settings  # noqa: E402,F401  (max_error: for its smoke test)
 from cagd import triangular  # noqa: E402
 
 FULL_DEGREES = (3, 10, 20)
@@ -136,24 +136,9 @@ def run_case(b: np.ndarray, st: np.ndarray, exact, *, timing) -> dict:
         "bezier_cart": lambda: triangle.evaluate_cartesian_multi(st_f, verify=False),
     }
     m = Fraction(float(np.max(np.abs(b))))
-    ulp_m = Fraction(float(np.spacing(float(m))))
     result = {"degree": n, "points": st.shape[0], "max_abs_b": float(m)}
-    k = len(exact)
-    for name in METHODS:
-        seconds, repeats, loops, value = best_time(funcs[name], **timing)
-        value = np.asarray(value)
-        if name != "cagd":
-            value = value.T  # bezier returns (d, N)
-        assert value.shape == (st.shape[0], DIMENSION), (name, value.shape)
-        err = max_error(value[:k], exact)
-        result[name] = {
-            "seconds": seconds,
-            "repeats": repeats,
-            "loops": loops,
-            "max_error": float(err),
-            "error_ulps": float(err / ulp_m),
-            "relative_error": float(err / m) if m else float(err),
-        }
+    for name in METHODS:  # bezier returns (d, N): transposed to (N, d)
+        result[name] = timed(funcs[name], exact, m, timing, shape=(st.shape[0], DIMENSION), transpose=name != "cagd")
     return result
 
 
