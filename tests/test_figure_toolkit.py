@@ -321,3 +321,25 @@ def test_fresh_copies_models_that_refer_to_each_other():
         assert tool.renderers == [models[renderer]] and models[renderer].glyph is not renderer.glyph
         (callback,) = models.sources["points"].js_property_callbacks["change:data"]
         assert callback.args["plot"] is copy and callback.args["renderer"] is models[renderer]
+
+
+@pytest.mark.parametrize("fid", FIGURE_IDS)
+def test_fresh_copies_draw_what_the_figure_draws(fid):
+    """Every glyph of the rendered copy has the original's properties: a colour read from a
+    column (fill_color="color") stays a column, not the constant string "color"."""
+    from bokeh.model import Model
+    from bokeh.models.glyph import Glyph
+
+    from cagd.plot.fresh import FreshModels
+
+    fig = REGISTRY[fid]()
+    models = FreshModels(fig)
+    glyphs = [m for m in fig.layout.references() if isinstance(m, Glyph)]
+    assert glyphs
+    for glyph in glyphs:
+        copy = models[glyph].properties_with_values(include_defaults=True)
+        for name, value in glyph.properties_with_values(include_defaults=True).items():
+            if isinstance(value, Model):  # a colour mapper, say: its copy
+                assert copy[name] is models[value], f"{fid}: {type(glyph).__name__}.{name}"
+            elif not isinstance(value, (list, tuple)) or value:  # (decorations: copied models)
+                assert copy[name] == value, f"{fid}: {type(glyph).__name__}.{name}"

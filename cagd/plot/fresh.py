@@ -30,12 +30,15 @@ class FreshModels:
             for model in root.references():
                 originals[model.id] = model
         self._copies = {key: type(model)() for key, model in originals.items()}
+        # The values are read before validation is switched off: inside ``validate(False)`` Bokeh
+        # reads a data spec set to a column (fill_color="color") back as the constant
+        # Value("color"), which draws nothing.
+        values = {key: model.properties_with_values(include_defaults=False) for key, model in originals.items()}
         # The values were checked when they were set on the originals; checking them again here
         # would fail half-way (Bokeh checks that a drag tool's renderers already have a glyph).
         with validate(False):
             for key, model in originals.items():
-                values = model.properties_with_values(include_defaults=False)
-                self._copies[key].update(**{name: self._copy(value) for name, value in values.items()
+                self._copies[key].update(**{name: self._copy(value) for name, value in values[key].items()
                                             if not model.lookup(name).readonly})  # (a source's selection)
         self.layout = self[fig.layout]
         self.sources = {name: self[src] for name, src in fig.sources.items()}
