@@ -9,6 +9,10 @@ parts:
       - file: book/bernstein
       - file: book/bezier-curves
       - file: book/rational-curves
+  - caption: Surfaces
+    numbered: true
+    chapters:
+      - file: book/triangular-patches
   - caption: Back matter
     chapters:
       - file: book/bibliography

@@ -237,9 +237,13 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                 fig = REGISTRY[fid]()
                 if fig.drag is None:
                     continue
-                # the reader drags the points, or the handles that set one of their columns
+                # the reader drags the points, or the handles that set one of their columns; in a
+                # 3-D view, the projected net points ("screen/points"), which lift the world heights
+                in_3d = getattr(fig, "view", None) is not None
                 moving = fig.drag.points if fig.drag.handles is None else fig.drag.handles.source
-                n_points = len(fig.sources[moving].data["x"])
+                if in_3d:
+                    moving = "screen/points"
+                n_points = len(fig.sources[fig.drag.points if in_3d else moving].data["x"])
                 page.evaluate("n => cagdFindView(n).el.scrollIntoView({block: 'center'})", f"{fid}/drag-plot")
                 for index in range(n_points):
                     before = page.evaluate("p => cagdRead(p)", fid)
@@ -250,7 +254,10 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                     here = [before["sources"][moving]["x"][index], before["sources"][moving]["y"][index]]
                     xy = page.evaluate(to_screen, [fid, *here])
                     target = _drag_target(fig, index, np.array(here))
-                    if target is None:
+                    if in_3d:  # straight up or down on the screen: the height changes
+                        direction = 1 if index % 2 else -1
+                        path = [(xy[0], xy[1] + direction * 20), (xy[0], xy[1] + direction * 45)]
+                    elif target is None:
                         direction = 1 if index % 2 else -1
                         path = [(xy[0] + 4, xy[1] + direction * 20), (xy[0] + 8, xy[1] + direction * 45)]
                     else:
@@ -277,6 +284,9 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                     points_after = after["sources"][fig.drag.points]
                     for column in fig.drag.pinned:
                         assert points_after[column] == points_before[column], f"{where}: {column} must stay put"
+                    if in_3d:  # the dragged point's world height changed, and only its height
+                        changed = [i for i, (a, b) in enumerate(zip(points_before["z"], points_after["z"])) if a != b]
+                        assert changed == [index], f"{where}: heights changed at {changed}"
                     if fig.drag.handles is not None:  # the handle sits on a stop of its track
                         stops = fig.drag.handles.tracks[index]
                         assert np.min(np.abs(stops - [moved_after["x"][index], moved_after["y"][index]])

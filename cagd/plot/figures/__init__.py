@@ -5,9 +5,10 @@ shows ``figures.<builder>()``. Importing a module registers its builders under t
 ids (:data:`cagd.plot.REGISTRY`) without building any figure.
 """
 
-from . import bernstein, bezier_curves, rational_curves
+from . import bernstein, bezier_curves, rational_curves, triangular_patches
 
 #: page of the book (book/<page>.md) -> its module of figures
-PAGES = {"bernstein": bernstein, "bezier-curves": bezier_curves, "rational-curves": rational_curves}
+PAGES = {"bernstein": bernstein, "bezier-curves": bezier_curves, "rational-curves": rational_curves,
+         "triangular-patches": triangular_patches}
 
-__all__ = ["PAGES", "bernstein", "bezier_curves", "rational_curves"]
+__all__ = ["PAGES", "bernstein", "bezier_curves", "rational_curves", "triangular_patches"]
