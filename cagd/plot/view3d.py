@@ -385,7 +385,9 @@ class SurfaceView:
         initial = paint(spec, {n: s.data for n, s in world.items()}, azimuth, elevation)
         self.screen = {name: ColumnDataSource(_light(initial[name]), name=f"{fig.id}/screen/{name}")
                        for name in spec.screen_names}
-        self.plot = p = _bokeh_figure(width=SIZE, height=SIZE, x_range=Range1d(-RANGE, RANGE),
+        # square, at most SIZE px, and narrower on a phone (the ranges stay equal: aspect kept)
+        self.plot = p = _bokeh_figure(width=SIZE, height=SIZE, sizing_mode="scale_width", max_width=SIZE,
+                                      x_range=Range1d(-RANGE, RANGE),
                                       y_range=Range1d(-RANGE, RANGE), tools="", toolbar_location=None,
                                       min_border=0, lod_threshold=None, name=f"{fig.id}/view")
         p.axis.visible = False
@@ -405,7 +407,7 @@ class SurfaceView:
             if spec.points:
                 self.points = p.scatter("x", "y", source=self.screen["points"], line_color="color",
                                         fill_color="white", line_width=2, size=style.POINT_SIZE)
-        slider = dict(step=5, width=SIZE // 2 - 12)
+        slider = dict(step=5, sizing_mode="stretch_width", min_width=150, max_width=SIZE // 2 - 12)
         self.azimuth = BokehSlider(start=-180, end=180, value=azimuth, title="azimuth",
                                    name=f"{fig.id}/camera/azimuth", **slider)
         self.elevation = BokehSlider(start=-90, end=90, value=elevation, title="elevation",
@@ -425,7 +427,9 @@ class SurfaceView:
             # a dragged point lifts its height while it moves: the drag tool signals "change"
             # on every move, and a new "data" only when the point is let go
             self.screen["points"].js_on_change("change", self.callback)
-        self.layout = column(*([] if not title else [_title(title)]), p, row(self.azimuth, self.elevation))
+        sliders = row(self.azimuth, self.elevation, sizing_mode="stretch_width", max_width=SIZE,
+                      stylesheets=[":host { flex-wrap: wrap; column-gap: 24px; }"])  # stacked on a phone
+        self.layout = column(*([] if not title else [_title(title)]), p, sliders, sizing_mode="stretch_width")
 
     def drag_heights(self, parameters, *, maps):
         """Let the reader drag the projected net points up and down; the screen motion becomes
