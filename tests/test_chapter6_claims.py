@@ -109,7 +109,7 @@ def test_C6_1_positive_linear_operator_interpolating_at_the_vertices():
         np.testing.assert_allclose(B(lin, n, u), lin(*xy_of(u)), atol=1e-14)
 
 
-def test_C6_T6_1_uniform_convergence():
+def test_C6_T6_1_uniform_convergence():  # C6.T6.1
     u = grid(30)
     x, y = xy_of(u)
     f = lambda x, y: np.exp(x) * np.sin(3 * y) + np.abs(x - 0.4)  # noqa: E731
@@ -204,7 +204,7 @@ def test_C6_3_downward_sub_triangles_and_their_count_fig_6_2():
             assert point.tolist() == [F(i, n + 1), F(j, n + 1), F(k, n + 1)]
 
 
-def test_C6_T6_2_equality_iff_f_is_its_net_on_downward_triangles_and_boundary():
+def test_C6_T6_2_equality_iff_f_is_its_net_on_downward_triangles_and_boundary():  # C6.T6.2
     # f = max(0, u1 - 1/2) is linear on the one downward triangle of S_2 and on each half edge:
     # then B^2 f = B^3 f (equality in (8))
     f = lambda u1, u2, u3: max(F(0), u1 - F(1, 2))  # noqa: E731
