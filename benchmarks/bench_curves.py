@@ -61,6 +61,7 @@ for _path in (_REPO_ROOT, _HERE):
 import bezier  # noqa: E402
 
 from bench_evaluate import (  # noqa: E402
+    aligned,
     best_time,
     check_parameters,
     control_points,
@@ -293,9 +294,7 @@ def run_hodograph(b: np.ndarray, t: np.ndarray, exact: Exact, scale: Fraction, t
 
 
 def _table(header, rows) -> list[str]:
-    widths = [max(len(x) for x in col) for col in zip(header, *rows)]
-    line = lambda cells: "  ".join(x.rjust(w) for x, w in zip(cells, widths))  # noqa: E731
-    return [line(header), line(["-" * w for w in widths])] + [line(r) for r in rows]
+    return aligned(header, rows)
 
 
 def format_tables(results) -> list[str]:

@@ -263,11 +263,14 @@ def format_table(results) -> list[str]:
                 f"{z['error_ulps']:.2f}",
             ]
         )
+    return aligned(header, rows)
+
+
+def aligned(header: list[str], rows: list[list[str]]) -> list[str]:
+    """A table's lines: right-aligned columns under a header and a rule (shared by the scripts)."""
     widths = [max(len(x) for x in col) for col in zip(header, *rows)]
     line = lambda cells: "  ".join(x.rjust(w) for x, w in zip(cells, widths))  # noqa: E731
-    out = [line(header), line(["-" * w for w in widths])]
-    out += [line(row) for row in rows]
-    return out
+    return [line(header), line(["-" * w for w in widths])] + [line(row) for row in rows]
 
 
 def print_header(title: str) -> None:

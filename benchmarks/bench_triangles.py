@@ -47,7 +47,7 @@ for _path in (_REPO_ROOT, _HERE):
 
 import bezier  # noqa: E402
 
-from bench_evaluate import max_error, ms, print_header, timed, timing_settings  # noqa: E402,F401  (max_error: for its smoke test)
+from bench_evaluate import aligned, max_error, ms, print_header, timed, timing_settings  # noqa: E402,F401  (max_error: for its smoke test)
 from cagd import triangular  # noqa: E402
 
 FULL_DEGREES = (3, 10, 20)
@@ -160,9 +160,7 @@ def format_table(results) -> list[str]:
                 f"{c['error_ulps']:.2f}", f"{a['error_ulps']:.2f}", f"{z['error_ulps']:.2f}",
             ]
         )
-    widths = [max(len(x) for x in col) for col in zip(header, *rows)]
-    line = lambda cells: "  ".join(x.rjust(w) for x, w in zip(cells, widths))  # noqa: E731
-    return [line(header), line(["-" * w for w in widths])] + [line(row) for row in rows]
+    return aligned(header, rows)
 
 
 def parse_args(argv=None):
