@@ -144,6 +144,82 @@ def test_C5_3_dragged_heights_move_the_surface_as_cagd_evaluates_it():
     assert getattr(fig, "view", None) is not None
 
 
+def test_C5_3_boundary_curves_are_the_patch_along_the_edges_and_follow_a_drag():
+    fig = tp.cubic_patch_figure()
+    heights = tp.CHANG_CUBIC + np.random.default_rng(5).uniform(-1, 1, 10)
+    shown = fig.compute(heights=heights)
+    edge = shown["boundary"]
+    xy = np.column_stack([edge["x"], edge["y"]])
+    u = barycentric.coordinates(tp.DOMAIN, xy)
+    assert np.all(np.min(np.abs(u), axis=1) < 1e-12)  # on the edges of the domain
+    np.testing.assert_allclose(edge["z"], _trinomial_patch(heights, u), atol=1e-12)
+    assert len(edge["z"]) == 3 * tp.EDGE_SAMPLES
+
+
+def test_C5_3_corner_triangles_are_the_nets_corner_triangles():
+    """Chang fig. 5.6: at T1 the points b300, b210, b201; at T2 b120, b030, b021; at T3 b102, b012, b003
+    (in the order of de Casteljau's level 2 at the corner: e_a added to (n - 1) times the corner)."""
+    fig = tp.cubic_patch_figure()
+    heights = np.arange(10.0) ** 2
+    shown = fig.compute(heights=heights)
+    net_xy = triangular.nodes(3) @ tp.DOMAIN
+    corners = {1: [(3, 0, 0), (2, 1, 0), (2, 0, 1)], 2: [(1, 2, 0), (0, 3, 0), (0, 2, 1)],
+               3: [(1, 0, 2), (0, 1, 2), (0, 0, 3)]}
+    for c, triples in corners.items():
+        drawn = shown[f"tangent plane at T{c}"]
+        flat = [triangular.index(i, j, k, 3) for i, j, k in triples]
+        flat.append(flat[0])  # closed
+        np.testing.assert_allclose(drawn["z"], heights[flat], atol=1e-12)
+        np.testing.assert_allclose(np.column_stack([drawn["x"], drawn["y"]]), net_xy[flat], atol=1e-15)
+
+
+def _piece_vertices(P):
+    T = tp.DOMAIN
+    p = np.asarray(P, dtype=float) @ T
+    return [np.array([p, T[1], T[2]]), np.array([T[0], p, T[2]]), np.array([T[0], T[1], p])]
+
+
+@pytest.mark.parametrize("u1, u2", [(0.4, 0.25), (0.1, 0.1), (0.7, 0.25), (0.55, 0.55)])
+def test_C5_T5_2_subdivision_figure_draws_three_pieces_that_are_the_patch(u1, u2):
+    fig = tp.subdivision_figure()
+    shown = fig.compute(u1=u1, u2=u2)
+    P = np.array([u1, u2, 1 - u1 - u2])
+    m = triangular.count(tp.PIECE_SAMPLES)
+    v = triangular.nodes(tp.PIECE_SAMPLES)
+    surface, net = shown["surface"], shown["net"]
+    assert len(surface["z"]) == 3 * m and len(net["z"]) == 30
+    for k, T in enumerate(_piece_vertices(P)):
+        part = slice(k * m, (k + 1) * m)
+        xy = np.column_stack([surface["x"][part], surface["y"][part]])
+        np.testing.assert_allclose(xy, v @ T, atol=1e-15)
+        # each piece's points lie on the whole patch, evaluated here by the trinomial sum
+        whole = _trinomial_patch(tp.CHANG_CUBIC, barycentric.coordinates(tp.DOMAIN, xy))
+        np.testing.assert_allclose(surface["z"][part], whole, atol=1e-12)
+        # the piece's net is the net of the same cubic over that triangle (Chang & Davis 1984)
+        vertices = barycentric.coordinates(tp.DOMAIN, T)
+        np.testing.assert_allclose(net["z"][10 * k:10 * (k + 1)], triangular.restrict(tp.CHANG_CUBIC, vertices),
+                                   atol=1e-12)
+        np.testing.assert_allclose(np.column_stack([net["x"], net["y"]])[10 * k:10 * (k + 1)],
+                                   triangular.nodes(3) @ T, atol=1e-15)
+    # the corner P of every piece is the point of the patch at P: 119/64 at (1/4, 1/4, 1/2)
+    assert net["z"][0] == pytest.approx(_trinomial_patch(tp.CHANG_CUBIC, P[None])[0], abs=1e-12)
+    gap = float(re.search(r"sample points: (\S+)$", shown["readout"]["text"][0]).group(1).replace("−", "-"))
+    assert gap < 1e-13
+    assert ("outside" in shown["readout"]["text"][0]) == (P[2] < 0)
+
+
+def test_C5_T5_2_no_slider_stop_puts_P_on_an_edge_and_the_pieces_have_their_colours():
+    fig = tp.subdivision_figure()
+    frames = list(fig.frame_values())
+    assert len(frames) == 25
+    assert all(abs(f["u1"] + f["u2"] - 1) > 0.01 for f in frames)  # no flat piece
+    assert any(f["u1"] + f["u2"] > 1 for f in frames) and any(f["u1"] + f["u2"] < 1 for f in frames)
+    spec = fig.view.spec
+    per_piece = len(spec.triangles) // 3
+    assert [spec.fronts[k * per_piece] for k in range(3)] == tp.PIECE_COLOURS
+    assert len(set(spec.fronts)) == 3
+
+
 @pytest.mark.parametrize("u1, u2", [(0.25, 0.25), (0.0, 0.5), (0.75, 0.75), (0.125, 0.0)])
 def test_C5_T5_1_de_casteljau_figure_shows_the_levels_the_value_and_the_tangent_plane(u1, u2):
     fig = tp.de_casteljau_figure()

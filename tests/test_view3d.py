@@ -100,6 +100,9 @@ def test_shading_is_two_sided_within_ambient_and_one():
     assert view3d.colours([1, 1], [True, False]) == [view3d.FRONT.lower(), view3d.BACK.lower()]
     assert view3d.colours([0.5], [True]) == ["#2b5a75"]  # (86, 180, 233) / 2, halves rounded up
     assert view3d.FRONT != view3d.BACK
+    # a triangle's own front colour replaces FRONT; the back stays BACK
+    assert view3d.colours([1, 1, 0.5], [True, False, True], ["#102030", "#102030", "#fefefe"]) == \
+        ["#102030", view3d.BACK.lower(), "#7f7f7f"]
 
 
 def test_triangle_normals_average_unit_normals_and_follow_the_box():
@@ -226,3 +229,33 @@ def test_surface_view_checks_its_arguments():
         view3d.surface_view(fig, surface="surface", triangles=view3d.grid_triangles(5, 5))
     with pytest.raises(ValueError, match=r"\(m, 3\)"):
         view3d.surface_view(fig, surface="surface", triangles=np.zeros((4, 2), int), bounds=((0, 1),) * 3)
+
+
+def test_surface_view_checks_its_front_colours():
+    fig = view3d.example(5)
+    tri = view3d.grid_triangles(5, 5)
+    with pytest.raises(ValueError, match="one colour '#rrggbb' per triangle"):
+        view3d.surface_view(fig, surface="surface", triangles=tri, bounds=((0, 1),) * 3, fronts=["#ffffff"])
+    with pytest.raises(ValueError, match="one colour '#rrggbb' per triangle"):
+        view3d.surface_view(fig, surface="surface", triangles=tri, bounds=((0, 1),) * 3,
+                            fronts=["red"] * len(tri))
+
+
+def test_front_colours_reach_the_painter_per_triangle():
+    """The reference paint gives each drawn triangle the front colour of its own index, and the
+    page receives the same colours as r, g, b bytes, three per triangle."""
+    fig = view3d.example(5)
+    tri = view3d.grid_triangles(5, 5)
+    fronts = ["#56b4e9" if k % 2 else "#f0e442" for k in range(len(tri))]
+    view = view3d.surface_view(fig, surface="surface", triangles=tri, bounds=((0, 1), (0, 1), (-0.8, 1)),
+                               fronts=fronts, elevation=80)
+    world = {name: fig.source(name).data for name in view.spec.world_names}
+    painted = view3d.paint(view.spec, world, -60, 80)["surface"]
+    intensity, front = view3d.shade(view3d.triangle_normals(tri, np.column_stack(
+        [world["surface"][c] for c in ("nx", "ny", "nz")]), view.spec.box), -60, 80)
+    for colour, t in zip(painted["color"], painted["order"]):
+        expected = view3d.colours([intensity[t]], [front[t]], [fronts[t]])[0]
+        assert colour == view3d.rgba([expected])[0]
+    sent = view.spec.js_args()["fronts"]
+    assert sent.dtype == np.uint8 and len(sent) == 3 * len(tri)
+    assert sent[:6].tolist() == [0xf0, 0xe4, 0x42, 0x56, 0xb4, 0xe9]

@@ -178,11 +178,14 @@ def _rgb(colour: str) -> tuple:
     return tuple(int(colour[k:k + 2], 16) for k in (1, 3, 5))
 
 
-def colours(intensity, front) -> list[str]:
-    """``FRONT`` or ``BACK`` times the intensity, as ``#rrggbb`` (each channel rounded half up)."""
+def colours(intensity, front, fronts=None) -> list[str]:
+    """``FRONT`` (or each triangle's own colour of ``fronts``) or ``BACK`` times the intensity,
+    as ``#rrggbb`` (each channel rounded half up)."""
     out = []
-    for k, f in zip(np.asarray(intensity, dtype=float), np.asarray(front, dtype=bool)):
-        base = _rgb(FRONT if f else BACK)
+    intensity = np.asarray(intensity, dtype=float)
+    fronts = [FRONT] * len(intensity) if fronts is None else fronts
+    for k, f, colour in zip(intensity, np.asarray(front, dtype=bool), fronts):
+        base = _rgb(colour if f else BACK)
         out.append("#" + "".join(f"{min(255, math.floor(c * k + 0.5)):02x}" for c in base))
     return out
 
@@ -277,8 +280,9 @@ def paint(spec: "ViewSpec", world: dict, azimuth: float, elevation: float) -> di
     normals = np.column_stack([np.asarray(surf[c], dtype=float) for c in ("nx", "ny", "nz")])
     intensity, front = shade(triangle_normals(tri, normals, box), azimuth, elevation)
     t = tri[order]
+    fronts = None if spec.fronts is None else [spec.fronts[k] for k in order]
     out = {"surface": {"xs": [X[k] for k in t], "ys": [Y[k] for k in t],
-                       "color": rgba(colours(intensity[order], front[order])), "order": order.astype(np.int32)}}
+                       "color": rgba(colours(intensity[order], front[order], fronts)), "order": order.astype(np.int32)}}
     corners = np.stack([np.stack([X[tri[:, v]], Y[tri[:, v]], D[tri[:, v]]], axis=1) for v in range(3)], axis=1)
     if spec.net is not None:
         net = world[spec.net]
@@ -343,6 +347,7 @@ class ViewSpec:
     points: bool = True
     curves: dict = field(default_factory=dict)
     epsilon: float = EPSILON
+    fronts: list | None = None  # one front colour per triangle (#rrggbb), or FRONT for all
 
     @property
     def screen_names(self) -> list[str]:
@@ -365,6 +370,8 @@ class ViewSpec:
                     net_lines=np.concatenate(lines) if lines else np.zeros(0, np.int32),
                     net_line_lengths=np.array([len(p) for p in lines], dtype=np.int32),
                     curve_colours=list(self.curves.values()), epsilon=self.epsilon,
+                    fronts=np.array([_rgb(c) for c in self.fronts], dtype=np.uint8).ravel() if self.fronts is not None
+                    else np.zeros(0, np.uint8),
                     constants=dict(front=list(_rgb(FRONT)), back=list(_rgb(BACK)), light=list(LIGHT),
                                    ambient=AMBIENT, net=NET, hidden=HIDDEN, subdivisions=SUBDIVISIONS,
                                    degrees_per_pixel=DEGREES_PER_PIXEL, lift_min_cos=LIFT_MIN_COS))
@@ -458,8 +465,8 @@ def _title(text: str):
 
 
 def surface_view(fig: Figure, *, surface: str, triangles, bounds=None, box: Box | None = None, net: str | None = None,
-                 net_lines=(), points: bool = True, curves=None, azimuth: float = -60, elevation: float = 25,
-                 z_scale: float = 1.0, epsilon: float = EPSILON, title: str = "") -> SurfaceView:
+                 net_lines=(), points: bool = True, curves=None, fronts=None, azimuth: float = -60,
+                 elevation: float = 25, z_scale: float = 1.0, epsilon: float = EPSILON, title: str = "") -> SurfaceView:
     """A 3-D view of world sources of ``fig``, through a camera the reader turns.
 
     * ``surface``: a source of ``compute`` with vertex columns ``x, y, z`` and normals
@@ -468,6 +475,8 @@ def surface_view(fig: Figure, *, surface: str, triangles, bounds=None, box: Box 
     * ``net`` (optional): a source with columns ``x, y, z`` (the B-net), drawn along ``net_lines``
       (index paths, :func:`grid_lines`), with its points unless ``points=False``;
     * ``curves`` (optional): ``{source: colour}``, polylines with columns ``x, y, z``;
+    * ``fronts`` (optional): one ``#rrggbb`` colour per triangle for its front side (pieces of
+      a surface told apart), instead of :data:`FRONT`; the back side stays :data:`BACK`;
     * ``bounds`` ``((xmin, xmax), (ymin, ymax), (zmin, zmax))``: everything the figure ever
       shows, for the fixed normalisation (:meth:`Box.from_bounds`); or give the ``box``.
 
@@ -488,8 +497,12 @@ def surface_view(fig: Figure, *, surface: str, triangles, bounds=None, box: Box 
     tri = np.asarray(triangles)
     if tri.ndim != 2 or tri.shape[1] != 3 or tri.dtype.kind not in "iu":
         raise ValueError(f"triangles must be an (m, 3) array of vertex indices; got shape {tri.shape}, dtype {tri.dtype}")
+    if fronts is not None:
+        fronts = [str(c) for c in fronts]
+        if len(fronts) != len(tri) or not all(len(c) == 7 and c[0] == "#" for c in fronts):
+            raise ValueError(f"fronts must give one colour '#rrggbb' per triangle ({len(tri)}); got {len(fronts)}")
     spec = ViewSpec(box, tri.astype(np.int64), surface, net, [np.asarray(p, dtype=np.int64) for p in net_lines],
-                    points, dict(curves or {}), epsilon)
+                    points, dict(curves or {}), epsilon, fronts)
     return SurfaceView(fig, spec, azimuth, elevation, title)
 
 

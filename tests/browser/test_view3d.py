@@ -270,3 +270,32 @@ def test_the_page_paints_what_the_python_camera_says(browser, site, figures):
         assert not problems, "\n".join(problems)
     finally:
         context.close()
+
+
+def test_pieces_in_their_own_colours_are_painted_as_python_says(browser, tmp_path):
+    """C5.T5.2: the subdivision figure gives each triangle its own front colour; the browser
+    painter must use the same colours as the reference, at the first paint and after a frame
+    slider and a camera slider moved (the net and the domain curves as well)."""
+    from cagd.plot.figures import triangular_patches
+
+    fig = triangular_patches.subdivision_figure()
+    write_page(tmp_path, [fig])
+    with serve(tmp_path) as url:
+        context, page, problems = open_page(browser, url + "/index.html", 1)
+        try:
+            fid = fig.id
+            assert_painted(fig, page.evaluate("p => view3dRead(p)", fid), tol=1e-6)
+            press(page, f"{fid}/control/u1", "ArrowRight", 2)  # u1 = 0.4 -> 0.7: P near the edge u3 = 0
+            press(page, f"{fid}/camera/azimuth", "ArrowLeft", 4)
+            shown = page.evaluate("p => view3dRead(p)", fid)
+            assert shown["camera"]["azimuth"] == -90
+            expected = fig.compute(u1=0.7, u2=0.25)
+            np.testing.assert_allclose(shown["sources"]["net"]["z"], expected["net"]["z"], atol=2e-6)
+            assert_painted(fig, shown)
+            colours = {tuple(_channels(c)) for c in shown["sources"]["screen/surface"]["color"]}
+            assert len(colours) > 3  # shaded, in several hues
+            page.evaluate("n => view3dView(n).el.scrollIntoView({block: 'center'})", fid)
+            page.screenshot(path=str(tmp_path / "pieces.png"))
+            assert not problems, "\n".join(problems)
+        finally:
+            context.close()

@@ -5,6 +5,8 @@
   number is cagd's);
 * C5.T5.1: de Casteljau's algorithm at a point P that two sliders choose (frames): the levels
   and the tangent plane from the last level, in the 3-D view;
+* C5.T5.2: the cubic cut at a point P that two sliders choose (frames) into three patches, each
+  drawn from its own net in its own colour;
 * C5.T5.3: a quartic patch with its B-net elevated to degree 5, ..., 30 (a slider, frames): the
   elevated net, drawn as one polyline over every edge, approaches the patch;
 * C5.3: a cubic patch over a triangle in the 3-D view with its B-net, whose heights the reader
@@ -20,7 +22,7 @@ import math
 import numpy as np
 from bokeh.models import Label
 
-from ... import barycentric, triangular
+from ... import barycentric, bernstein, triangular
 from .. import style, view3d
 from ..figure import Figure, LinearMap, Slider, register
 
@@ -194,31 +196,78 @@ def net_columns(net, triangle=DOMAIN) -> dict:
     return {"x": xy[:, 0], "y": xy[:, 1], "z": np.asarray(net, dtype=float).copy()}
 
 
+EDGE_SAMPLES = 41  # points per boundary curve
+_CORNERS = np.eye(3)  # T1, T2, T3 in area coordinates
+
+
+def boundary_matrix(n: int) -> np.ndarray:
+    """Heights of the boundary curves T1 -> T2 -> T3 -> T1 (EDGE_SAMPLES points each) from the
+    net's heights: column a is cagd's three boundary Bézier curves of the unit net e_a."""
+    t = np.linspace(0.0, 1.0, EDGE_SAMPLES)
+    return np.stack([np.concatenate([bernstein.evaluate(c, t) for c in triangular.boundary_curves(e)])
+                     for e in np.eye(triangular.count(n))], axis=-1)
+
+
+def boundary_xy(triangle=DOMAIN) -> np.ndarray:
+    t = np.linspace(0.0, 1.0, EDGE_SAMPLES)[:, None]
+    return np.vstack([(1 - t) * triangle[a] + t * triangle[(a + 1) % 3] for a in range(3)])
+
+
+def corner_triangle_matrix(n: int, corner: int) -> np.ndarray:
+    """Heights of the corner triangle at T_(corner+1), closed (4 points), from the net's heights:
+    cagd's de Casteljau level n - 1 at the corner (the tangent plane's three points)."""
+    M = np.stack([triangular.tangent_points(e, _CORNERS[corner]) for e in np.eye(triangular.count(n))], axis=-1)
+    return M[[0, 1, 2, 0]]
+
+
+def corner_triangle_xy(n: int, corner: int, triangle=DOMAIN) -> np.ndarray:
+    """The domain points under the corner triangle at T_(corner+1): level n - 1 of the nodes."""
+    nodes = barycentric.to_cartesian(triangle, triangular.nodes(n))
+    return triangular.tangent_points(nodes, _CORNERS[corner])[[0, 1, 2, 0]]
+
+
 @register("C5.3-cubic-patch")
 def cubic_patch_figure():
-    """C5.2, C5.3, Chang figs 5.5, 5.6: a cubic patch and its B-net; drag the net's heights."""
+    """C5.2, C5.3, Chang figs 5.5, 5.6: a cubic patch and its B-net; drag the net's heights. The
+    boundary curves and the corner triangles (the tangent planes at the corners) are marked."""
     n = triangular.degree(CHANG_CUBIC)
     u = triangular.nodes(SAMPLES)
     Z, GX, GY = patch_matrices(n, u)
+    EDGES, edges_xy = boundary_matrix(n), boundary_xy()
+    CORNER = [corner_triangle_matrix(n, c) for c in range(3)]
+    corner_xy = [corner_triangle_xy(n, c) for c in range(3)]
+    corner_names = [f"tangent plane at T{c + 1}" for c in range(3)]
 
     def compute(heights=CHANG_CUBIC):
-        return {"surface": surface_columns(heights, u), "net": net_columns(heights)}
+        h = np.asarray(heights, dtype=float)
+        out = {"surface": surface_columns(h, u), "net": net_columns(h),
+               "boundary": {"x": edges_xy[:, 0], "y": edges_xy[:, 1], "z": EDGES @ h}}
+        for name, M, xy in zip(corner_names, CORNER, corner_xy):
+            out[name] = {"x": xy[:, 0], "y": xy[:, 1], "z": M @ h}
+        return out
 
     fig = Figure("C5.3-cubic-patch", compute,
                  caption="A cubic Bézier triangular patch (Chang's example of C5.T5.1) with its B-net in "
                          "black, dashed and grey where the surface hides it. The patch passes through the "
-                         "three corner points, its edges are the cubic Bézier curves of the net's boundary "
-                         "rows, and at each corner it is tangent to the corner triangle of the net. Drag "
-                         "a net point up or down; drag elsewhere in the view, or use the sliders, to turn it.",
+                         "three corner points; its edges (blue) are the cubic Bézier curves of the net's "
+                         "boundary rows; and at each corner it is tangent to the corner triangle of the net "
+                         "(green). Drag a net point up or down; drag elsewhere in the view, or use the "
+                         "sliders, to turn it.",
                  alt="A shaded curved triangular surface, light blue from above and orange from below, "
                      "over an equilateral triangle, with its control net of ten points joined by lines in "
-                     "three directions; the points can be dragged vertically and two sliders turn the camera.")
+                     "three directions, its three boundary curves in blue and the three corner triangles of "
+                     "the net in green; the points can be dragged vertically and two sliders turn the camera.")
+    curves = {"boundary": style.CURVE, **{name: style.REFERENCE for name in corner_names}}
     view = view3d.surface_view(fig, surface="surface", triangles=triangular.subtriangles(SAMPLES).astype(np.int64),
-                               net="net", net_lines=net_lines(n), bounds=((0, 1), (0, 0.87), (-1.5, 4.5)),
+                               net="net", net_lines=net_lines(n), curves=curves,
+                               bounds=((0, 1), (0, 0.87), (-1.5, 4.5)),
                                z_scale=0.3, azimuth=-70, elevation=25, title="a cubic patch and its B-net")
     view.drag_heights({"heights": "z"}, maps=[LinearMap("surface", "z", Z, input="z"),
                                               LinearMap("surface", "nx", -GX, input="z"),
-                                              LinearMap("surface", "ny", -GY, input="z")])
+                                              LinearMap("surface", "ny", -GY, input="z"),
+                                              LinearMap("boundary", "z", EDGES, input="z"),
+                                              *(LinearMap(name, "z", M, input="z")
+                                                for name, M in zip(corner_names, CORNER))])
     fig.layout = view.layout
     fig.view = view
     return fig
@@ -287,6 +336,88 @@ def de_casteljau_figure(u1: float = 0.25, u2: float = 0.25):
                                curves={"level 1": style.PALETTE["green"], "level 2": style.PALETTE["orange"],
                                        "tangent plane": style.PALETTE["vermillion"], "height": style.POLYGON},
                                z_scale=0.3, azimuth=-70, elevation=25, title="de Casteljau at P")
+    fig.layout = fig.with_readout("readout", view.layout)
+    fig.view = view
+    return fig
+
+
+# -- C5.T5.2: subdivision at a point ----------------------------------------------------------------
+
+#: the slider stops of P's coordinates: on this grid u1 + u2 is never 1, so no piece is flat
+SUBDIVISION_STOPS = (0.1, 0.7, 0.15)
+PIECE_SAMPLES = 8  # each piece sampled at the nodes of S_8 of its own triangle: 45 points, 64 triangles
+#: the front colours of the pieces over P T2 T3, T1 P T3, T1 T2 P (light: the nets stay legible)
+PIECE_COLOURS = [style.PALETTE[c] for c in ("sky", "yellow", "purple")]
+_DOMAIN_Z = -1.5  # the height of the domain triangle drawn under the patch
+
+
+def piece_triangles(P, triangle=DOMAIN) -> list[np.ndarray]:
+    """The Cartesian vertices of P T2 T3, T1 P T3 and T1 T2 P (P in area coordinates)."""
+    p = barycentric.to_cartesian(triangle, np.asarray(P, dtype=float))
+    out = []
+    for k in range(3):
+        t = np.array(triangle, dtype=float)
+        t[k] = p
+        out.append(t)
+    return out
+
+
+def subdivision_readout(P, gap: float) -> str:
+    coords = ", ".join(f"{c:.2f}" for c in P)
+    clockwise = sum(1 for c in P if c < 0)  # a negative coordinate: the piece opposite turns over
+    where = "inside the triangle" if clockwise == 0 else \
+        f"outside the triangle: {clockwise} piece{'s' if clockwise > 1 else ''} over a clockwise triangle"
+    return (f"P = ({coords}), {where}; the largest difference between a piece and the patch at its "
+            f"{3 * triangular.count(PIECE_SAMPLES)} sample points: {gap:.1e}").replace("-", "−")
+
+
+@register("C5.T5.2-subdivision")
+def subdivision_figure(u1: float = 0.4, u2: float = 0.25):
+    """C5.T5.2, Chang fig. 5.8: Chang's cubic cut at P into three patches, each drawn from its own
+    net (cagd's subdivide), in its own colour."""
+    n = triangular.degree(CHANG_CUBIC)
+    v = triangular.nodes(PIECE_SAMPLES)
+    m = triangular.count(PIECE_SAMPLES)
+    tri = triangular.subtriangles(PIECE_SAMPLES).astype(np.int64)
+    lines = net_lines(n)
+    size = triangular.count(n)
+
+    def compute(u1, u2):
+        P = np.array([u1, u2, 1 - u1 - u2])
+        columns, nets, gap = [], [], 0.0
+        for piece, T in zip(triangular.subdivide(CHANG_CUBIC, P), piece_triangles(P)):
+            columns.append(surface_columns(piece, v, T))
+            nets.append(net_columns(piece, T))
+            xy = barycentric.to_cartesian(T, v)
+            whole = triangular.evaluate(CHANG_CUBIC, barycentric.coordinates(DOMAIN, xy))
+            gap = max(gap, float(np.max(np.abs(columns[-1]["z"] - whole))))
+        p = barycentric.to_cartesian(DOMAIN, P)
+        floor = np.vstack([DOMAIN, DOMAIN[:1], p, DOMAIN[1:2], p, DOMAIN[2:]])  # T1 T2 T3 T1 P T2 P T3
+        return {"surface": {c: np.concatenate([col[c] for col in columns]) for c in columns[0]},
+                "net": {c: np.concatenate([net[c] for net in nets]) for c in nets[0]},
+                "domain": {"x": floor[:, 0], "y": floor[:, 1], "z": np.full(len(floor), _DOMAIN_Z)},
+                "readout": {"text": [subdivision_readout(P, gap)]}}
+
+    start, end, step = SUBDIVISION_STOPS
+    controls = [Slider("u1", "u₁ of P", start, end, step, u1), Slider("u2", "u₂ of P", start, end, step, u2)]
+    fig = Figure("C5.T5.2-subdivision", compute, controls,
+                 caption="Subdivision at a point: the point P = (u₁, u₂, 1 − u₁ − u₂) cuts the domain (drawn grey "
+                         "underneath) into P T₂ T₃, T₁ P T₃ and T₁ T₂ P, and de Casteljau's algorithm at P gives "
+                         "a B-net of degree 3 over each (black). Each piece is drawn from its own net, in its "
+                         "own colour (sky blue, yellow, pink); together they are Chang's cubic patch again, as "
+                         "the line below the view measures. Move P with the sliders; with u₁ + u₂ > 1 it leaves "
+                         "the triangle and the pieces overlap, one of them over a clockwise triangle.",
+                 alt="Three coloured pieces of a curved triangular surface, sky blue, yellow and pink, meeting "
+                     "at a point above P, each with its own black control net of ten points; underneath, the "
+                     "grey domain triangle cut at P into three triangles; sliders set the coordinates of P and "
+                     "turn the camera; a line of text gives P and how closely the pieces match the patch.")
+    view = view3d.surface_view(fig, surface="surface",
+                               triangles=np.vstack([tri + k * m for k in range(3)]),
+                               fronts=[c for c in PIECE_COLOURS for _ in range(len(tri))],
+                               net="net", net_lines=[line + k * size for k in range(3) for line in lines],
+                               points=False, curves={"domain": style.GUIDE},
+                               bounds=((-0.1, 1.1), (-0.2, 0.9), (_DOMAIN_Z, 4.5)), z_scale=0.3,
+                               azimuth=-70, elevation=25, title="three pieces of one patch")
     fig.layout = fig.with_readout("readout", view.layout)
     fig.view = view
     return fig

@@ -5,7 +5,8 @@
 // One callback for every trigger: cb_obj is a slider, a world source, the screen points
 // (a dragged point) or a pan event.
 // args: centre, scale, triangles (flat, 3 per triangle), net_lines (flat index paths),
-//       net_line_lengths, curve_colours, epsilon, constants {front, back, light, ambient, net,
+//       net_line_lengths, curve_colours, epsilon, fronts (r, g, b per triangle, or empty: the
+//       front colour of every triangle), constants {front, back, light, ambient, net,
 //       hidden, subdivisions, degrees_per_pixel, lift_min_cos}, world {name: source}, surface,
 //       net (or null), curves [names], screen {name: source}, azimuth, elevation
 const get = (m, k) => (m instanceof Map ? m.get(k) : m[k]);
@@ -123,7 +124,8 @@ function paint() {
     const cam = R.map((r) => r[0] * n[0] + r[1] * n[1] + r[2] * n[2]);
     const front = cam[2] >= 0, sign = front ? 1.0 : -1.0;
     const lit = sign * (cam[0] * light[0] + cam[1] * light[1] + cam[2] * light[2]);
-    color[p] = rgba(front ? front_rgb : back_rgb, ambient + (1 - ambient) * Math.max(lit, 0.0));
+    const own = fronts.length > 0 ? [fronts[3 * t], fronts[3 * t + 1], fronts[3 * t + 2]] : front_rgb;
+    color[p] = rgba(front ? own : back_rgb, ambient + (1 - ambient) * Math.max(lit, 0.0));
     xs[p] = [X[a], X[b], X[c]]; ys[p] = [Y[a], Y[b], Y[c]]; drawn[p] = t;
   }
   const updates = [[get(screen, "surface"), {xs, ys, color, order: drawn}]];
