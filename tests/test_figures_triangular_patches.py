@@ -206,6 +206,12 @@ def test_C5_T5_2_subdivision_figure_draws_three_pieces_that_are_the_patch(u1, u2
     gap = float(re.search(r"sample points: (\S+)$", shown["readout"]["text"][0]).group(1).replace("−", "-"))
     assert gap < 1e-13
     assert ("outside" in shown["readout"]["text"][0]) == (P[2] < 0)
+    # the flat domain beside the view: P and the three triangles it cuts
+    p = P @ tp.DOMAIN
+    assert shown["P"]["x"][0] == pytest.approx(p[0], abs=1e-15) and shown["P"]["y"][0] == pytest.approx(p[1], abs=1e-15)
+    for k, T in enumerate(_piece_vertices(P)):
+        np.testing.assert_allclose(np.column_stack([shown["domain pieces"]["xs"][k], shown["domain pieces"]["ys"][k]]),
+                                   T, atol=1e-15)
 
 
 def test_C5_T5_2_no_slider_stop_puts_P_on_an_edge_and_the_pieces_have_their_colours():
@@ -231,6 +237,10 @@ def test_C5_T5_1_de_casteljau_figure_shows_the_levels_the_value_and_the_tangent_
     top = [shown["height"][c][-1] for c in ("x", "y", "z")]
     np.testing.assert_allclose(top, [xy[0], xy[1], value], atol=1e-12)
     assert f"{value:.6g}".replace("-", "−") in shown["readout"]["text"][0]
+    # the flat domain beside the view: P, joined to the three vertices
+    assert [shown["P"]["x"][0], shown["P"]["y"][0]] == pytest.approx(list(xy), abs=1e-15)
+    for line, vertex in zip(zip(shown["domain lines"]["xs"], shown["domain lines"]["ys"]), tp.DOMAIN):
+        np.testing.assert_allclose(np.array(line).T, [xy, vertex], atol=1e-15)
     # level 2: three points whose plane is the tangent plane: it contains the point and its normal
     # is (-p_x, -p_y, 1) (from the gradient, by finite differences of the explicit patch)
     tri = np.column_stack([shown["level 2"][c][:3] for c in ("x", "y", "z")])

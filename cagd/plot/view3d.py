@@ -438,6 +438,11 @@ class SurfaceView:
                       stylesheets=[":host { flex-wrap: wrap; column-gap: 24px; }"])  # stacked on a phone
         self.layout = column(*([] if not title else [_title(title)]), p, sliders, sizing_mode="stretch_width")
 
+    def beside(self, *plots):
+        """The view with flat plots beside it (the domain, say), wrapping under it on a phone."""
+        return row(self.layout, *plots, sizing_mode="stretch_width",
+                   stylesheets=[":host { flex-wrap: wrap; column-gap: 16px; align-items: flex-start; }"])
+
     def drag_heights(self, parameters, *, maps):
         """Let the reader drag the projected net points up and down; the screen motion becomes
         a height change along the projected z axis (:func:`lift`), written into column ``z`` of

@@ -161,6 +161,11 @@ def test_page_is_offline_and_clean(browser, server, page_path):
         source = ROOT / (page_path[:-5] + ".md")
         if source.exists() and "$" in source.read_text():
             page.wait_for_function("() => document.querySelectorAll('mjx-container').length > 0", timeout=20000)
+            page.evaluate("() => MathJax.startup.promise")  # every formula typeset
+            # MathJax shows a formula it cannot typeset as red text, without a console error
+            # (\tag inside the split environment that Sphinx wraps around a display with \\, say)
+            errors = page.eval_on_selector_all("mjx-merror", "els => els.map(e => e.getAttribute('data-mjx-error'))")
+            assert not errors, f"{page_path}: MathJax errors {errors}"
     finally:
         context.close()
 

@@ -288,7 +288,7 @@ def test_pieces_in_their_own_colours_are_painted_as_python_says(browser, tmp_pat
             press(page, f"{fid}/control/u1", "ArrowRight", 2)  # u1 = 0.4 -> 0.7: P near the edge u3 = 0
             press(page, f"{fid}/camera/azimuth", "ArrowLeft", 4)
             shown = page.evaluate("p => view3dRead(p)", fid)
-            assert shown["camera"]["azimuth"] == -90
+            assert shown["camera"]["azimuth"] == fig.view.azimuth.value - 4 * fig.view.azimuth.step
             expected = fig.compute(u1=0.7, u2=0.25)
             np.testing.assert_allclose(shown["sources"]["net"]["z"], expected["net"]["z"], atol=2e-6)
             assert_painted(fig, shown)

@@ -157,7 +157,36 @@ def area_coordinates_figure(x: float = 0.5, y: float = 0.3):
 DOMAIN = np.array([[0.0, 0.0], [1.0, 0.0], [0.5, math.sqrt(3) / 2]])
 #: Chang's cubic of C5.T5.1 (b300, b210, b201, b120, b111, b102, b030, b021, b012, b003)
 CHANG_CUBIC = np.array([1.0, 0, 0, -1, 2, 3, 1, 4, 3, 0])
+#: the camera of the figures of Chang's cubic: from the side of T1 T3, where its hump shows
+CUBIC_CAMERA = dict(azimuth=-120, elevation=35)
 SAMPLES = 12  # the surface is sampled at the nodes of S_12(T): 91 points, 144 triangles
+
+
+DOMAIN_VIEW_WIDTH = 210  # px: the flat domain beside a 3-D view (leaves the view ~400 px of a laptop page)
+
+
+def domain_plot(title: str, triangle=DOMAIN, margin: float = 0.12, below: float = 0.0):
+    """A flat view of the domain triangle, with equal units on both axes, to go beside a 3-D view
+    (:meth:`view3d.SurfaceView.beside`): the triangle and its vertex labels; the builder adds
+    what moves (a point, sub-triangles). ``below``: extra room under the triangle, for points
+    beyond its lower edge."""
+    T = np.asarray(triangle, dtype=float)
+    (x0, y0), (x1, y1) = T.min(axis=0) - margin, T.max(axis=0) + margin
+    y0 -= below
+    p = style.new_plot(title, x_range=(x0, x1), y_range=(y0, y1), tools="", height=1)
+    p.sizing_mode = "fixed"
+    p.width = DOMAIN_VIEW_WIDTH
+    p.height = int(round(DOMAIN_VIEW_WIDTH * (y1 - y0) / (x1 - x0))) + 30  # + the title
+    p.min_border = 0
+    p.axis.visible = False
+    p.grid.visible = False
+    p.toolbar_location = None
+    p.patch(np.append(T[:, 0], T[0, 0]), np.append(T[:, 1], T[0, 1]), fill_color=None,
+            line_color=style.POLYGON, line_width=2)
+    for k, (vx, vy) in enumerate(T):
+        p.add_layout(Label(x=float(vx), y=float(vy), text=f"T{k + 1}".translate(_SUB), text_font_size="13px",
+                           x_offset=-20 if k == 0 else 4 if k == 1 else -8, y_offset=-14 if k < 2 else 4))
+    return p
 
 
 def net_lines(n: int) -> list[np.ndarray]:
@@ -261,7 +290,7 @@ def cubic_patch_figure():
     view = view3d.surface_view(fig, surface="surface", triangles=triangular.subtriangles(SAMPLES).astype(np.int64),
                                net="net", net_lines=net_lines(n), curves=curves,
                                bounds=((0, 1), (0, 0.87), (-1.5, 4.5)),
-                               z_scale=0.3, azimuth=-70, elevation=25, title="a cubic patch and its B-net")
+                               z_scale=0.3, **CUBIC_CAMERA, title="a cubic patch and its B-net")
     view.drag_heights({"heights": "z"}, maps=[LinearMap("surface", "z", Z, input="z"),
                                               LinearMap("surface", "nx", -GX, input="z"),
                                               LinearMap("surface", "ny", -GY, input="z"),
@@ -316,6 +345,8 @@ def de_casteljau_figure(u1: float = 0.25, u2: float = 0.25):
                 "level 2": _polyline(levels[2][[0, 1, 2, 0]]),
                 "tangent plane": _polyline(plane[[0, 1, 2, 0]]),
                 "height": _polyline([[foot[0], foot[1], -1.5], point]),
+                "P": {"x": [float(foot[0])], "y": [float(foot[1])]},
+                "domain lines": {"xs": [[foot[0], v[0]] for v in DOMAIN], "ys": [[foot[1], v[1]] for v in DOMAIN]},
                 "readout": {"text": [de_casteljau_readout(P, float(point[2]))]}}
 
     controls = [Slider("u1", "u₁", 0, 0.75, 0.125, u1), Slider("u2", "u₂", 0, 0.75, 0.125, u2)]
@@ -325,18 +356,22 @@ def de_casteljau_figure(u1: float = 0.25, u2: float = 0.25):
                          "the level before. Level 1 (six points, green) is a net of degree 2, level 2 is one "
                          "triangle (orange), and the last level is the point of the patch, where the black "
                          "vertical line from the domain meets it. The plane of the orange triangle is the tangent "
-                         "plane there (vermilion, the triangle enlarged). With u₁ + u₂ > 1 the point leaves the "
+                         "plane there (vermilion, the triangle enlarged). Beside the view, P in the flat domain. With u₁ + u₂ > 1 the point leaves the "
                          "triangle and the algorithm extrapolates.",
                  alt="The cubic patch and its B-net in the 3-D view, with a green net of six points, an orange "
                      "triangle, a larger vermilion triangle through the point of the surface, and a vertical black "
-                     "line up to that point; sliders set u1 and u2 and two more sliders turn the camera; a line "
+                     "line up to that point; beside it the flat domain triangle with P joined to its vertices; sliders set u1 and u2 and two more sliders turn the camera; a line "
                      "of text gives P and the value.")
     view = view3d.surface_view(fig, surface="surface", triangles=triangular.subtriangles(SAMPLES).astype(np.int64),
                                net="net", net_lines=net_lines(n), bounds=((0, 1), (-0.3, 0.87), (-2.5, 4.5)),
                                curves={"level 1": style.PALETTE["green"], "level 2": style.PALETTE["orange"],
                                        "tangent plane": style.PALETTE["vermillion"], "height": style.POLYGON},
-                               z_scale=0.3, azimuth=-70, elevation=25, title="de Casteljau at P")
-    fig.layout = fig.with_readout("readout", view.layout)
+                               z_scale=0.3, **CUBIC_CAMERA, title="de Casteljau at P")
+    flat = domain_plot("P in the domain", below=0.45)  # u1 = u2 = 0.75 puts P at y = -0.43
+    flat.multi_line("xs", "ys", source=fig.source("domain lines"), line_color=style.GUIDE, line_width=1.5,
+                    line_dash="dashed")
+    flat.scatter("x", "y", source=fig.source("P"), size=10, color=style.POLYGON, fill_color="white", line_width=2)
+    fig.layout = fig.with_readout("readout", view.beside(flat))
     fig.view = view
     return fig
 
@@ -393,23 +428,28 @@ def subdivision_figure(u1: float = 0.4, u2: float = 0.25):
             gap = max(gap, float(np.max(np.abs(columns[-1]["z"] - whole))))
         p = barycentric.to_cartesian(DOMAIN, P)
         floor = np.vstack([DOMAIN, DOMAIN[:1], p, DOMAIN[1:2], p, DOMAIN[2:]])  # T1 T2 T3 T1 P T2 P T3
+        pieces = piece_triangles(P)
         return {"surface": {c: np.concatenate([col[c] for col in columns]) for c in columns[0]},
                 "net": {c: np.concatenate([net[c] for net in nets]) for c in nets[0]},
                 "domain": {"x": floor[:, 0], "y": floor[:, 1], "z": np.full(len(floor), _DOMAIN_Z)},
+                "domain pieces": {"xs": [t[:, 0] for t in pieces], "ys": [t[:, 1] for t in pieces],
+                                  "color": PIECE_COLOURS},
+                "P": {"x": [float(p[0])], "y": [float(p[1])]},
                 "readout": {"text": [subdivision_readout(P, gap)]}}
 
     start, end, step = SUBDIVISION_STOPS
     controls = [Slider("u1", "u₁ of P", start, end, step, u1), Slider("u2", "u₂ of P", start, end, step, u2)]
     fig = Figure("C5.T5.2-subdivision", compute, controls,
                  caption="Subdivision at a point: the point P = (u₁, u₂, 1 − u₁ − u₂) cuts the domain (drawn grey "
-                         "underneath) into P T₂ T₃, T₁ P T₃ and T₁ T₂ P, and de Casteljau's algorithm at P gives "
+                         "underneath, and flat beside the view) into P T₂ T₃, T₁ P T₃ and T₁ T₂ P, and de Casteljau's algorithm at P gives "
                          "a B-net of degree 3 over each (black). Each piece is drawn from its own net, in its "
                          "own colour (sky blue, yellow, pink); together they are Chang's cubic patch again, as "
                          "the line below the view measures. Move P with the sliders; with u₁ + u₂ > 1 it leaves "
                          "the triangle and the pieces overlap, one of them over a clockwise triangle.",
                  alt="Three coloured pieces of a curved triangular surface, sky blue, yellow and pink, meeting "
                      "at a point above P, each with its own black control net of ten points; underneath, the "
-                     "grey domain triangle cut at P into three triangles; sliders set the coordinates of P and "
+                     "grey domain triangle cut at P into three triangles, drawn again flat beside the view in the "
+                     "pieces' colours; sliders set the coordinates of P and "
                      "turn the camera; a line of text gives P and how closely the pieces match the patch.")
     view = view3d.surface_view(fig, surface="surface",
                                triangles=np.vstack([tri + k * m for k in range(3)]),
@@ -417,8 +457,12 @@ def subdivision_figure(u1: float = 0.4, u2: float = 0.25):
                                net="net", net_lines=[line + k * size for k in range(3) for line in lines],
                                points=False, curves={"domain": style.GUIDE},
                                bounds=((-0.1, 1.1), (-0.2, 0.9), (_DOMAIN_Z, 4.5)), z_scale=0.3,
-                               azimuth=-70, elevation=25, title="three pieces of one patch")
-    fig.layout = fig.with_readout("readout", view.layout)
+                               **CUBIC_CAMERA, title="three pieces of one patch")
+    flat = domain_plot("the domain cut at P")
+    flat.patches("xs", "ys", source=fig.source("domain pieces"), fill_color="color", fill_alpha=0.8,
+                 line_color=style.POLYGON, line_width=1)
+    flat.scatter("x", "y", source=fig.source("P"), size=10, color=style.POLYGON, fill_color="white", line_width=2)
+    fig.layout = fig.with_readout("readout", view.beside(flat))
     fig.view = view
     return fig
 
