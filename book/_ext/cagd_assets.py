@@ -5,6 +5,9 @@
   figure; the browser caches them across pages.
 * MathJax 3 comes from the PyPI package ``sphinx-mathjax-offline`` (copied to
   ``_static/mathjax/``); ``mathjax_path`` points there, so no CDN is named anywhere.
+* The theme's ``fontawesome.js`` (1.5 MB, every Font Awesome icon as SVG, there "so that users
+  can add custom icons") is replaced by a stub: the theme's CSS already draws the dozen icons
+  it uses from the Font Awesome web font (a 0.16 MB file, loaded once).
 """
 
 from __future__ import annotations
@@ -43,6 +46,17 @@ def _copy_assets(app, exception):
     target = static / "mathjax"
     if not target.exists():
         shutil.copytree(_mathjax_dir(), target)
+    _stub_fontawesome(static / "scripts")
+
+
+FONTAWESOME_STUB = "/* cagd_assets: the theme's icons come from its CSS and the Font Awesome web font */\n"
+
+
+def _stub_fontawesome(scripts: Path):
+    script = scripts / "fontawesome.js"
+    if script.exists():
+        script.write_text(FONTAWESOME_STUB, encoding="utf-8")
+        (scripts / "fontawesome.js.map").unlink(missing_ok=True)
 
 
 def _add_bokeh_to_figure_pages(app, pagename, templatename, context, doctree):

@@ -170,6 +170,30 @@ def test_page_is_offline_and_clean(browser, server, page_path):
         context.close()
 
 
+def test_theme_icons_are_drawn_by_the_web_font_without_the_big_script(browser, server, site):
+    """The 1.5 MB fontawesome.js is stubbed (book/_ext/cagd_assets.py); every icon the theme
+    shows must still be drawn: a glyph of the Font Awesome font, of non-zero size."""
+    assert (site / "_static" / "scripts" / "fontawesome.js").stat().st_size < 200
+    context, page, problems, _ = _open(browser, f"{server}/{TOC_PAGES[1]}")
+    try:
+        page.evaluate("() => document.fonts.ready")
+        icons = page.eval_on_selector_all(
+            "i.fa-solid, span.fa-solid, i.fas",
+            """els => els.filter(e => e.getClientRects().length > 0).map(e => {
+                 const s = getComputedStyle(e, '::before');
+                 return [e.className, s.fontFamily, s.content, e.getBoundingClientRect().width];
+               })""")
+        assert len(icons) >= 5, icons
+        for name, family, content, width in icons:
+            assert "Font Awesome" in family and content not in ("none", "normal", '""') and width > 0, name
+        loaded = page.evaluate("() => [...document.fonts].filter(f => f.family.includes('Font Awesome') "
+                               "&& f.status === 'loaded').map(f => f.weight)")
+        assert "900" in loaded  # the solid face was fetched and is in use
+        assert not problems, "\n".join(problems)
+    finally:
+        context.close()
+
+
 def _figure_pages(site) -> list[tuple[str, list[str]]]:
     out = []
     for p in TOC_PAGES:
