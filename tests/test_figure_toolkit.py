@@ -343,3 +343,13 @@ def test_fresh_copies_draw_what_the_figure_draws(fid):
                 assert copy[name] is models[value], f"{fid}: {type(glyph).__name__}.{name}"
             elif not isinstance(value, (list, tuple)) or value:  # (decorations: copied models)
                 assert copy[name] == value, f"{fid}: {type(glyph).__name__}.{name}"
+
+
+def test_sliders_show_as_many_decimals_as_their_stops_need_static_and_live():
+    """A slider over 0, 0.125, ..., 0.75 must read 0.375, not 0.38, on the page and in JupyterLab."""
+    eighths = Slider("u", "u", 0, 0.75, 0.125, 0.25)
+    assert eighths.bokeh_widget("u").format == "0[.]000"
+    assert eighths.ipywidget().readout_format == ".3f"
+    tenths = Slider("x", "x", -0.6, 1.6, 0.1, 0.5)
+    assert tenths.bokeh_widget("x").format == "0[.]00" and tenths.ipywidget().readout_format == ".2f"
+    assert Slider("n", "n", 1, 30, 1, 4).ipywidget().__class__.__name__ == "IntSlider"

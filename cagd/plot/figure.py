@@ -119,6 +119,12 @@ class Slider:
         """The grid value closest to ``value`` (what the static page shows for it)."""
         return min(self.grid, key=lambda g: abs(g - value))
 
+    @property
+    def decimals(self) -> int:
+        """Digits after the point that show every stop exactly (0.125 needs 3), at least 2."""
+        digits = [len(f"{v:.6f}".rstrip("0").split(".")[1]) for v in (self.start, self.step)]
+        return max(2, *digits)
+
     def bokeh_widget(self, name: str):
         """The page's slider (static mode): over the stops' indices when there are extra stops."""
         from bokeh.models import CustomJSTickFormatter, Slider as BokehSlider
@@ -128,7 +134,10 @@ class Slider:
             return BokehSlider(start=0, end=len(self.grid) - 1, step=1, value=self.grid.index(self.value),
                                format=CustomJSTickFormatter(args=dict(values=self.grid), code=code("stop_label")),
                                **common)
-        return BokehSlider(start=self.start, end=self.end, step=self.step, value=self.value, **common)
+        if self.integer:
+            return BokehSlider(start=self.start, end=self.end, step=self.step, value=self.value, **common)
+        return BokehSlider(start=self.start, end=self.end, step=self.step, value=self.value,
+                           format="0[.]" + "0" * self.decimals, **common)
 
     def ipywidget(self):
         """The notebook's slider (live mode): any value of the range, or a selection of the stops."""
@@ -138,9 +147,12 @@ class Slider:
         if self.extra:
             return widgets.SelectionSlider(options=[(stop_label(v), v) for v in self.grid], value=self.value,
                                            description=self.label, continuous_update=True, layout=layout)
-        cls = widgets.IntSlider if self.integer else widgets.FloatSlider
-        return cls(value=self.value, min=self.start, max=self.end, step=self.step, description=self.label,
-                   continuous_update=True, layout=layout)
+        if self.integer:
+            return widgets.IntSlider(value=self.value, min=self.start, max=self.end, step=self.step,
+                                     description=self.label, continuous_update=True, layout=layout)
+        return widgets.FloatSlider(value=self.value, min=self.start, max=self.end, step=self.step,
+                                   description=self.label, continuous_update=True, layout=layout,
+                                   readout_format=f".{self.decimals}f")
 
 
 @dataclass

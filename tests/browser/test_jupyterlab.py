@@ -11,7 +11,11 @@ The test opens ``book/bernstein.md`` as a notebook (jupytext), runs every cell, 
 the ipywidgets sliders and the Bokeh documents of ``jupyter_bokeh.BokehModel``, presses
 ArrowRight on the ε slider of figure C2.E1-convexity and checks that the Python observer's
 ``compute`` reached the browser: the source ``"C2.E1-convexity/curve"`` in ``Bokeh.documents``
-must then hold ``cagd.bernstein.evaluate([1, 0, ε, 0, 1], T)`` for the new ε.
+must then hold ``cagd.bernstein.evaluate([1, 0, ε, 0, 1], T)`` for the new ε. Other tests do
+the same for dragged points (Chapters 3 and 4) and for the 3-D view of ``book/triangular-patches.md``:
+its camera slider, a net point dragged in the view (the kernel's copy of the figure must then hold
+the new heights) and a slider recomputed by the kernel, each compared with cagd and with the
+Python camera ``cagd.plot.view3d.paint``.
 
 It also records every request the page makes (all must go to 127.0.0.1 / localhost: the
 page must work offline) and fails on error outputs of cells, on uncaught page errors and on
@@ -374,6 +378,10 @@ def _readout_near(value: float) -> str:
     return "(el) => Math.abs(parseFloat(el.textContent) - %r) < 1e-9" % value
 
 
+# A pointer must move more than 5 px (UIGestures.move_threshold in bokeh.js) within 300 ms of
+# being pressed to start a drag; the tests' first move after a press goes this far in one event.
+BOKEH_MOVE_PX = 10
+
 # -- the tests -------------------------------------------------------------------------------
 
 @pytest.mark.browser
@@ -509,7 +517,8 @@ def test_live_drag_with_slider_in_jupyterlab():
         xy = _settled_point_xy(page, plot, DC_POINTS, 1)
         page.mouse.move(*xy)
         page.mouse.down()
-        page.mouse.move(xy[0] + 4, xy[1] + 20, steps=4)
+        page.mouse.move(xy[0] + 2, xy[1] + BOKEH_MOVE_PX)  # off at once (see BOKEH_MOVE_PX)
+        page.mouse.move(xy[0] + 4, xy[1] + 20, steps=2)
         page.mouse.move(xy[0] + 8, xy[1] + 45, steps=4)
         page.mouse.up()
         wait(f"{DC_POINT!r} follows the drag", _MOVED_JS, 30,
@@ -579,13 +588,14 @@ def test_live_lambda0_stop_and_farin_drag_in_jupyterlab():
         before = page.evaluate(_SOURCE_JS, points_name)
         xy = _settled_point_xy(page, plot, farin, 0)
         b1 = page.evaluate(_POINT_XY_JS, [plot, points_name, 1])
-        # press and move off at once: BokehJS takes a pointer held still for a moment as a press,
-        # not as the start of a drag; then slide along the edge in small steps
+        # press and move off at once, farther than BOKEH_MOVE_PX: BokehJS takes a pointer that has
+        # not moved that far within 300 ms of the press as a press, not as the start of a drag (on
+        # a loaded machine the next mouse event may come later); then slide along the edge
         page.mouse.move(*xy)
         page.mouse.down()
-        for k in range(1, 7):
-            f = 0.1 * k
-            page.mouse.move(xy[0] + f * (b1[0] - xy[0]), xy[1] + f * (b1[1] - xy[1]), steps=1 if k == 1 else 3)
+        first = max(0.1, BOKEH_MOVE_PX / math.dist(xy, b1))
+        for f in [first] + [0.1 * k for k in range(2, 7) if 0.1 * k > first]:
+            page.mouse.move(xy[0] + f * (b1[0] - xy[0]), xy[1] + f * (b1[1] - xy[1]), steps=1 if f == first else 3)
         page.mouse.up()
         wait("the weights follow the drag",
              "([name, w]) => Bokeh.documents.map(d => d.get_model_by_name(name)).filter(m => m)"
@@ -604,3 +614,194 @@ def test_live_lambda0_stop_and_farin_drag_in_jupyterlab():
                                    rational.evaluate(rational_curves.FARIN_CUBIC, weights, rational_curves.T), rtol=0, atol=1e-9)
 
     _in_jupyterlab(RC_PAGE, scenario)
+
+
+# -- Chapter 5: the 3-D view in live mode -----------------------------------------------------
+
+TP_PAGE = "triangular-patches.md"
+PATCH_FIGURE = "C5.3-cubic-patch"
+DC3_FIGURE = "C5.T5.1-de-casteljau"
+
+# Python run in the notebook's kernel: what the kernel's copy of a displayed figure holds (the
+# box of cagd.plot.live.widget, found among the live ipywidgets), printed as one line of JSON.
+_KERNEL_PROBE = """
+def _cagd_probe(fid):
+    import json
+    from ipywidgets.widgets import widget
+    boxes = [w for w in list(widget._instances.values()) if getattr(getattr(w, "cagd_figure", None), "id", None) == fid]
+    layout = [c for c in boxes[0].children if hasattr(c, "_model")][0]._model  # the BokehModel's layout
+    camera = {k: layout.select_one({"name": f"{fid}/camera/{k}"}).value for k in ("azimuth", "elevation")}
+    sources = {n: {c: [float(v) for v in s.data[c]] for c in ("x", "y", "z") if c in s.data}
+               for n, s in boxes[0].cagd_sources.items()}
+    print(json.dumps({"boxes": len(boxes), "camera": camera, "sources": sources}))
+_cagd_probe(%r)
+del _cagd_probe
+"""
+
+# run code in the notebook's kernel (not in a cell) and return what it printed
+_KERNEL_RUN_JS = """
+async (code) => {
+  const kernel = window.__cagdNotebook.sessionContext.session.kernel;
+  const future = kernel.requestExecute({code, silent: false, store_history: false});
+  const out = [];
+  future.onIOPub = (msg) => {
+    const t = msg.header.msg_type;
+    if (t === 'stream') out.push(msg.content.text);
+    if (t === 'error') out.push(`ERROR ${msg.content.ename}: ${msg.content.evalue}`);
+  };
+  await future.done;
+  return out.join('');
+}
+"""
+
+
+def _kernel_state(page, fid: str) -> dict:
+    text = page.evaluate(_KERNEL_RUN_JS, _KERNEL_PROBE % fid)
+    assert not text.startswith("ERROR"), text
+    state = json.loads(text)
+    assert state["boxes"] == 1, f"the kernel holds {state['boxes']} live boxes of {fid}"
+    return state
+
+
+def _one_document(page, names):
+    """Every model of ``names`` sits in exactly one Bokeh document (a figure rendered once)."""
+    counts = page.evaluate("(names) => names.map(n => Bokeh.documents.filter(d => d.get_model_by_name(n)).length)",
+                           names)
+    assert counts == [1] * len(names), dict(zip(names, counts))
+
+
+def _same_points(got: dict, want: np.ndarray, where: str):
+    """The polyline's vertices and the points ``want`` are the same set (a path may repeat points)."""
+    xyz = np.column_stack([got[c] for c in ("x", "y", "z")])
+    far = lambda a, b: np.abs(a[:, None, :] - b[None, :, :]).max(axis=2).min(axis=1).max()  # noqa: E731
+    assert far(xyz, want) < 1e-12 and far(want, xyz) < 1e-12, f"{where}: {xyz} is not {want}"
+
+
+@pytest.mark.browser
+def test_live_3d_view_camera_drag_and_slider_in_jupyterlab():
+    """Chapter 5 live, on one JupyterLab. C5.3: the view's own Bokeh camera slider repaints in the
+    browser exactly as the Python camera (view3d.paint) says; a net point dragged up in the view
+    lifts one height, the surface is cagd's patch of the new heights, and the kernel's copy of
+    the figure holds them (BokehModel syncs the drag back). C5.T5.1: the ipywidgets u₁ slider is
+    recomputed by the kernel, the levels are cagd's de Casteljau at the new point, and the view
+    repaints them."""
+    from cagd import triangular
+    from cagd.plot import REGISTRY
+    from cagd.plot.figures import triangular_patches
+    from tests.browser.test_view3d import READ, assert_painted
+
+    patch_fig, dc_fig = REGISTRY[PATCH_FIGURE](), REGISTRY[DC3_FIGURE]()
+    # where the camera starts and one step of its azimuth slider, as the builder set them
+    camera0 = {"azimuth": patch_fig.view.azimuth.value, "elevation": patch_fig.view.elevation.value}
+    camera1 = dict(camera0, azimuth=camera0["azimuth"] + patch_fig.view.azimuth.step)
+    assert camera1["azimuth"] <= patch_fig.view.azimuth.end
+    u1_slider = next(c for c in dc_fig.controls if c.name == "u1")
+    u2_value = next(c for c in dc_fig.controls if c.name == "u2").value
+    domain, sample_nodes = triangular_patches.DOMAIN, triangular.nodes(triangular_patches.SAMPLES)
+
+    def scenario(page, wait, remaining):
+        def read(fid):  # every source and camera slider of the figure, as in the static test
+            return page.evaluate("p => view3dRead(p)", fid)
+
+        names = [f"{PATCH_FIGURE}/screen/surface", f"{DC3_FIGURE}/screen/surface", f"{DC3_FIGURE}/level 1"]
+        wait("the widgets render and BokehJS holds both 3-D figures",
+             "(names) => !!document.querySelector('.widget-slider') && !!window.Bokeh && !!window.Bokeh.documents"
+             " && names.every(n => window.Bokeh.documents.some(d => d.get_model_by_name(n) !== null))",
+             60, arg=names, polling=250)
+        page.evaluate(READ)  # view3dRead, view3dHandle, view3dModel as in the static test
+        _one_document(page, names)
+
+        # (1) the camera: the view's Bokeh azimuth slider, one step to the right
+        fid = PATCH_FIGURE
+        page.evaluate(_SCROLL_TO_PLOT_JS, f"{fid}/drag-plot")
+        first = read(fid)
+        assert first["camera"] == camera0
+        assert_painted(patch_fig, first, tol=1e-6)  # the initial screen data are rounded to 1e-6
+        handle = page.evaluate_handle("n => view3dHandle(n)", f"{fid}/camera/azimuth").as_element()
+        assert handle is not None, "no handle on the azimuth slider of the live view"
+        handle.scroll_into_view_if_needed(timeout=remaining(10) * 1000)
+        handle.press("ArrowRight")
+        wait(f"the view repaints at azimuth {camera1['azimuth']}",
+             "([fid, a, xs]) => view3dModel(fid + '/camera/azimuth').value === a"
+             " && JSON.stringify(Array.from(view3dModel(fid + '/screen/surface').data.xs[0])) !== xs",
+             10, arg=[fid, camera1["azimuth"], json.dumps(first["sources"]["screen/surface"]["xs"][0])], polling=100)
+        turned = read(fid)
+        assert turned["camera"] == camera1
+        assert turned["sources"]["net"] == first["sources"]["net"]  # turning moves no data
+        assert_painted(patch_fig, turned)
+
+        # (2) drag the inner net point b111 (or another visible one) 40 px up on the screen
+        points = turned["sources"]["screen/points"]
+        index = next((i for i in (4, 1, 2, 3, 5, 7, 8) if not points["hidden"][i]), None)
+        assert index is not None, "the surface hides every net point but the corners at this camera"
+        xy = _settled_point_xy(page, f"{fid}/drag-plot", f"{fid}/screen/points", index)
+        page.mouse.move(*xy)
+        page.mouse.down()
+        # off at once, farther than BOKEH_MOVE_PX (else a press, see the Farin drag), then up in steps
+        for dy in (BOKEH_MOVE_PX, 16, 22, 28, 34, 40):
+            page.mouse.move(xy[0] + 0.5, xy[1] - dy)
+        page.mouse.up()
+        wait("the dragged height reaches the world net",
+             "([fid, i, z]) => view3dModel(fid + '/net').data.z[i] !== z", 10,
+             arg=[fid, index, turned["sources"]["net"]["z"][index]], polling=100)
+        page.wait_for_timeout(300)  # the last of the drag's updates settles
+        dragged = read(fid)
+        net_before, net_after = turned["sources"]["net"], dragged["sources"]["net"]
+        assert dragged["camera"] == turned["camera"]  # dragging a point does not turn the camera
+        assert net_after["x"] == net_before["x"] and net_after["y"] == net_before["y"]
+        moved = [i for i, (a, b) in enumerate(zip(net_before["z"], net_after["z"])) if a != b]
+        assert moved == [index], f"heights changed at {moved}, expected only at {index}"
+        assert net_after["z"][index] > net_before["z"][index] + 0.1, "dragged up, the height must rise"
+        heights = np.array(net_after["z"])
+        # the surface is cagd's patch of the new heights (computed here, not by the figure) ...
+        surface = dragged["sources"]["surface"]
+        np.testing.assert_allclose(surface["z"], triangular.evaluate(heights, sample_nodes), rtol=0, atol=1e-9)
+        gradient = triangular.gradient(heights, sample_nodes, domain)
+        np.testing.assert_allclose(surface["nx"], -gradient[:, 0], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(surface["ny"], -gradient[:, 1], rtol=0, atol=1e-9)
+        # ... every world source is what compute() gives for them, and the view paints them
+        expected = patch_fig.compute(heights=heights)
+        for name in patch_fig.view.spec.world_names:
+            for column, values in expected[name].items():
+                np.testing.assert_allclose(dragged["sources"][name][column], values, rtol=0, atol=1e-9,
+                                           err_msg=f"{name}.{column} after the drag")
+        assert_painted(patch_fig, dragged)
+        # the kernel's copy of the figure: the camera and the dragged heights came back from the page
+        kernel = _kernel_state(page, fid)
+        assert kernel["camera"] == camera1
+        assert kernel["sources"]["net"]["z"] == net_after["z"]
+        np.testing.assert_allclose(kernel["sources"]["surface"]["z"], triangular.evaluate(heights, sample_nodes),
+                                   rtol=0, atol=1e-9)
+
+        # (3) C5.T5.1: the u₁ slider (ipywidgets) one step right; the kernel recomputes
+        fid = DC3_FIGURE
+        before = read(fid)
+        u1, u2 = u1_slider.value + u1_slider.step, u2_value
+        # (the readout shows two decimals, 0.38 for 0.375; the levels below tell what the kernel took)
+        _step_right(page, wait, remaining, fid, u1_slider.label, u1_slider.value,
+                    "(el) => Math.abs(parseFloat(el.textContent) - %r) <= 0.0051" % u1)
+        wait(f"the kernel's observer updates {fid}/level 2", _MOVED_JS, 30,
+             arg=[f"{fid}/level 2", [before["sources"]["level 2"]["x"][0], before["sources"]["level 2"]["y"][0]]],
+             polling=100)
+        page.wait_for_timeout(300)  # every source of the same update has arrived
+        shown = read(fid)
+        P = np.array([u1, u2, 1 - u1 - u2])
+        levels = triangular.de_casteljau(triangular.control_points(triangular_patches.CHANG_CUBIC, domain), P)
+        value = float(triangular.evaluate(triangular_patches.CHANG_CUBIC, P))
+        assert levels[3][0][2] == pytest.approx(value, abs=1e-12)  # de Casteljau's last level is the patch
+        _same_points(shown["sources"]["level 1"], levels[1], "level 1")
+        _same_points(shown["sources"]["level 2"], levels[2], "level 2")
+        height = shown["sources"]["height"]
+        np.testing.assert_allclose([height[c][-1] for c in ("x", "y", "z")], levels[3][0], rtol=0, atol=1e-12)
+        assert shown["sources"]["surface"] == before["sources"]["surface"]  # P moves, the patch does not
+        readout = page.evaluate(_SOURCE_JS, f"{fid}/readout")
+        assert readout == [{"text": [triangular_patches.de_casteljau_readout(P, value)]}]
+        assert f"{value:.6g}".replace("-", "−") in readout[0]["text"][0]  # the value, as cagd evaluates it
+        wait("the line of text shows the new P",
+             "([name, text]) => Bokeh.documents.map(d => d.get_model_by_name(name)).some(m => m && m.text === text)",
+             10, arg=[f"{fid}/readout/readout", html.escape(readout[0]["text"][0], quote=False)])
+        # the view repainted the kernel's new levels at its camera
+        assert shown["sources"]["screen/curves"] != before["sources"]["screen/curves"]
+        assert_painted(dc_fig, shown)
+
+    _in_jupyterlab(TP_PAGE, scenario)

@@ -294,6 +294,11 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                         path = [((xy[0] + end[0]) / 2, (xy[1] + end[1]) / 2), tuple(end)]
                     page.mouse.move(*xy)
                     page.mouse.down()
+                    # BokehJS starts a drag only after a move of more than 5 px within 300 ms of the
+                    # press: the first move goes 10 px in one event, even on a loaded machine
+                    step = np.subtract(path[0], xy)
+                    if np.linalg.norm(step) > 0:
+                        page.mouse.move(*(np.add(xy, 10 * step / np.linalg.norm(step))))
                     for point in path:
                         page.mouse.move(*point, steps=4)
                     # while the pointer is still down, the figure already follows it
