@@ -43,6 +43,7 @@ bench: install
 	$(PY) benchmarks/bench_curves.py
 	$(PY) benchmarks/bench_triangles.py
 	$(PY) benchmarks/bench_import.py
+	$(PY) benchmarks/bench_copositive.py
 
 clean:
 	rm -rf _build

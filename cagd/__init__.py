@@ -15,6 +15,11 @@ barycentric area (barycentric) coordinates w.r.t. a triangle, the 7 sign regions
             the coordinate triangle
 triangular  Bézier triangular patches and B-nets: basis, evaluation, de Casteljau, tangent
             planes, subdivision, degree elevation; the Bernstein operator on a triangle
+patch_positivity
+            positivity of triangular patches: Wang–Liu, the complete quadratic decision,
+            certificates by subdivision
+copositive  copositive matrices: the 2 x 2 and Hadeler's 3 x 3 criteria, the reduction on the
+            simplex, an exact decision for any n with a witness
 plot        Bokeh figures of the book (imports bokeh; the modules above need numpy only)
 """
 
@@ -22,8 +27,10 @@ from . import (
     barycentric,
     bernstein,
     circle,
+    copositive,
     curves,
     operator,
+    patch_positivity,
     planar,
     positivity,
     rational,
@@ -35,8 +42,10 @@ __all__ = [
     "barycentric",
     "bernstein",
     "circle",
+    "copositive",
     "curves",
     "operator",
+    "patch_positivity",
     "planar",
     "positivity",
     "rational",

@@ -45,6 +45,8 @@ __all__ = [
     "area_coordinates",
     "bnet",
     "bnet_degree",
+    "area_direction",
+    "symmetric_matrix",
 ]
 
 #: A triangle whose area is at most this times the square of its longest edge is degenerate:
@@ -435,4 +437,74 @@ def bnet(value, name: str = "net") -> np.ndarray:
             f"...); got {length}, which fits no degree (n = {below} needs {size(below)}, "
             f"n = {below + 1} needs {size(below + 1)})"
         )
+    return arr
+
+
+def area_direction(value, name: str = "xi") -> np.ndarray:
+    """A direction in area coordinates, ``(xi1, xi2, xi3)`` with ``xi1 + xi2 + xi3 = 0``, not all 0.
+
+    The difference of the area coordinates of two points (Chang C8.1 (4), (6)); shape (3,).
+    Fractions are kept exact (their sum must be exactly 0); float components must sum to 0
+    within ``AREA_SUM_TOLERANCE`` times ``max |xi_i|``.
+    """
+    xi = finite_array(value, name, allow_object=True)
+    if xi.shape != (3,):
+        raise ValueError(
+            f"{name} must be a direction in area coordinates (xi1, xi2, xi3), shape (3,), with "
+            f"xi1 + xi2 + xi3 = 0; got an array of shape {xi.shape}"
+        )
+    shown = [str(x) if _is_exact(xi) else float(x) for x in xi]
+    if _is_exact(xi):
+        zero, total = all(x == 0 for x in xi), xi[0] + xi[1] + xi[2]
+        bad = total != 0
+    else:
+        size = float(np.max(np.abs(xi)))
+        zero, total = size == 0.0, float(xi[0] + xi[1] + xi[2])
+        bad = not abs(total) <= AREA_SUM_TOLERANCE * size
+    if zero:
+        raise ValueError(f"{name} must be a direction, not the zero vector; got {shown}")
+    if bad:
+        raise ValueError(
+            f"{name} must be a direction in area coordinates, xi1 + xi2 + xi3 = 0 (a difference of two "
+            f"points); got {shown}, which sums to {total}"
+        )
+    return xi
+
+
+# ---------------------------------------------------------------------------------------------
+# Matrices (cagd.copositive)
+# ---------------------------------------------------------------------------------------------
+
+
+def symmetric_matrix(value, name: str = "K", *, size: int | None = None) -> np.ndarray:
+    """A real symmetric matrix, shape (n, n) with n >= 1 (or exactly ``size``), all finite.
+
+    Integers and Fractions are kept exact (an object array of Python ints / Fractions); floats
+    give a float array. Symmetry is exact, ``K[i, j] == K[j, i]``: a float matrix made
+    symmetric as ``(M + M.T) / 2`` passes, one that is symmetric only up to rounding does not
+    (the message names the first pair that differs).
+    """
+    if not _has_bool(value):
+        try:
+            probe = np.asarray(value)
+        except Exception:  # noqa: BLE001 - ragged input: finite_array gives the message
+            probe = None
+        if probe is not None and probe.dtype.kind in "iu":
+            value = probe.astype(object)  # numpy ints -> Python ints: exact, never overflow
+            value.flat[:] = [int(v) for v in probe.flat]
+    arr = finite_array(value, name, allow_object=True)
+    if arr.ndim != 2 or arr.shape[0] != arr.shape[1]:
+        raise ValueError(f"{name} must be a square matrix, shape (n, n); got an array of shape {arr.shape}")
+    n = arr.shape[0]
+    if n == 0:
+        raise ValueError(f"{name} must be at least 1 x 1; got an empty matrix")
+    if size is not None and n != size:
+        raise ValueError(f"{name} must be a {size} x {size} matrix; got shape {arr.shape}")
+    for i in range(n):
+        for j in range(i + 1, n):
+            if arr[i, j] != arr[j, i]:
+                raise ValueError(
+                    f"{name} must be symmetric ({name}[i, j] == {name}[j, i]); got {name}[{i}, {j}] = "
+                    f"{arr[i, j]!s} but {name}[{j}, {i}] = {arr[j, i]!s}"
+                )
     return arr
