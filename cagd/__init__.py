@@ -18,6 +18,8 @@ triangular  Bézier triangular patches and B-nets: basis, evaluation, de Castelj
 patch_positivity
             positivity of triangular patches: Wang–Liu, the complete quadratic decision,
             certificates by subdivision
+convexity   convexity of triangular patches: directional derivatives, D1, D2, D3, convex and
+            weakly convex B-nets, net lines, C^r joins across an edge, Grandine's obstruction
 copositive  copositive matrices: the 2 x 2 and Hadeler's 3 x 3 criteria, the reduction on the
             simplex, an exact decision for any n with a witness
 plot        Bokeh figures of the book (imports bokeh; the modules above need numpy only)
@@ -27,6 +29,7 @@ from . import (
     barycentric,
     bernstein,
     circle,
+    convexity,
     copositive,
     curves,
     operator,
@@ -42,6 +45,7 @@ __all__ = [
     "barycentric",
     "bernstein",
     "circle",
+    "convexity",
     "copositive",
     "curves",
     "operator",

@@ -81,7 +81,8 @@ def inside_hull(q, hull, tol):
         return np.linalg.norm(q - a - s * e) <= tol
     for a, b in zip(hull, np.roll(hull, -1, axis=0)):
         e = b - a
-        if e[0] * (q[1] - a[1]) - e[1] * (q[0] - a[0]) < -tol * np.linalg.norm(e):
+        # math.hypot, not np.linalg.norm: the square of an edge of length 1e-272 underflows to 0
+        if e[0] * (q[1] - a[1]) - e[1] * (q[0] - a[0]) < -tol * math.hypot(*e):
             return False
     return True
 
