@@ -13,6 +13,7 @@ parts:
     numbered: true
     chapters:
       - file: book/triangular-patches
+      - file: book/triangle-bernstein
   - caption: Back matter
     chapters:
       - file: book/bibliography

@@ -16,13 +16,15 @@ PAGES = {p.stem: p.read_text() for p in BOOK.glob("*.md")}
 ALL_TEXT = "\n".join(PAGES.values())
 TESTS_TEXT = "\n".join(p.read_text() for p in (ROOT / "tests").rglob("*.py"))
 
-# The inventory items this edition covers (Chang's Chapters 1-4, Štampar's Sections 2-4).
+# The inventory items this edition covers (Chang's Chapters 1-6, Štampar's Sections 2-4).
 COVERED = ["C1.1", "C2.1", "C2.2", "C2.3", "C2.4", "C2.T2.1", "C2.E1", "C2.5", "C2.T2.2", "C2.T2.3",
            "C2.6", "C2.T2.4", "C2.T2.5", "C2.T2.6", "C2.7", "C2.T2.7", "S2.1",
            "C3.1", "C3.2", "C3.3", "C3.4", "C3.T3.1", "C3.T3.2", "C3.5", "C3.T3.3",
            "S2.3", "S2.4", "S2.5", "S2.6", "S2.7", "S2.8", "S4",
            "C4.1", "C4.2", "C4.3", "C4.4", "C4.5", "C4.6", "S3", "S3.1", "S3.2",
-           "C5.1", "C5.2", "C5.3", "C5.T5.1", "C5.T5.2", "C5.4", "C5.T5.3"]
+           "C5.1", "C5.2", "C5.3", "C5.T5.1", "C5.T5.2", "C5.4", "C5.T5.3",
+           "C6.1", "C6.T6.1", "C6.2", "C6.3", "C6.T6.2", "C6.T6.3", "C6.4", "C6.T6.4", "C6.T6.5", "C6.T6.6",
+           "C6.T6.7", "C6.T6.8"]
 
 
 @pytest.mark.parametrize("item", COVERED)

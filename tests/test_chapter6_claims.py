@@ -256,7 +256,7 @@ def test_C6_4_minus_xy_has_decreasing_bernstein_polynomials_but_is_not_convex():
 # ---------------------------------------------------------------------------------------------
 
 
-def test_C6_T6_4_T6_5_T6_6_an_interior_strict_maximum_violates_the_hypotheses():
+def test_C6_T6_4_T6_5_T6_6_an_interior_strict_maximum_violates_the_hypotheses():  # C6.T6.4, C6.T6.5, C6.T6.6
     # f = u1 u2 u3 has a strict maximum at the centroid: B^n f >= f (9) must fail there
     f = lambda u1, u2, u3: u1 * u2 * u3  # noqa: E731
     centroid = fractions([F(1, 3)] * 3)
@@ -334,3 +334,188 @@ def test_C6_T6_8_exact_limit_of_a_polynomial_patch():
     # the corners never move (vertex interpolation of every iterate)
     assert triangular.corners(triangular.apply_operator(net, 4)).tolist() == triangular.corners(net).tolist()
     assert math.isclose(float(gap[-1] / gap[-2]), float(gap[-2] / gap[-3]), rel_tol=0.2)  # geometric decay
+
+
+# ---------------------------------------------------------------------------------------------
+# Claims of book/triangle-bernstein.md beyond the theorems above (the page's proofs, remarks and
+# exercises), named by the item they belong to
+# ---------------------------------------------------------------------------------------------
+
+
+def test_C6_1_cross_moments_B_n_of_ui_uj_is_1_minus_1_over_n_times_ui_uj():
+    r = rng(7)
+    points = [ref.random_point(r, inside=False) for _ in range(4)]
+    for n in range(1, 8):
+        for a, b in ((0, 1), (0, 2), (1, 2)):
+            net = triangular.bernstein_net(lambda *u, a=a, b=b: u[a] * u[b], n, exact=True)
+            for u in points:
+                assert triangular.evaluate(net, fractions(u)) == (1 - F(1, n)) * u[a] * u[b]
+
+
+def test_C6_T6_1_second_moment_is_the_weighted_squared_distance_to_the_vertices():
+    # the sketch of the proof: B^n(|. - Q|^2; Q) = (1/n) sum q_i |T_i - Q|^2 <= d^2 / n
+    r = rng(8)
+    for T in (CHANG, [[0, 0], [3, 1], [1, 2]]):
+        Tf = [tuple(F(c) for c in v) for v in T]
+        d2 = max((a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2 for a in Tf for b in Tf)
+        for _ in range(4):
+            q = ref.random_point(r)
+            Q = [sum(q[i] * Tf[i][c] for i in range(3)) for c in range(2)]
+            moment = sum(q[i] * ((Tf[i][0] - Q[0]) ** 2 + (Tf[i][1] - Q[1]) ** 2) for i in range(3))
+            for n in (1, 2, 5):
+                net = triangular.bernstein_net(lambda x, y: (x - Q[0]) ** 2 + (y - Q[1]) ** 2, n, fractions(T), exact=True)
+                value = triangular.evaluate(net, fractions(q))
+                assert value == moment / n
+                assert value <= d2 / n
+
+
+def test_C6_T6_1_for_the_hill_the_error_roughly_halves_when_n_doubles():
+    hill = lambda x, y: np.exp(-5 * ((x - 0.35) ** 2 + (y - 0.3) ** 2))  # noqa: E731  (the page's f)
+    u = triangular.nodes(40)
+    x, y = xy_of(u)
+    errors = {n: np.max(np.abs(B(hill, n, u) - hill(x, y))) for n in (16, 32, 64)}
+    assert 1.7 < errors[16] / errors[32] < 2.1 and 1.7 < errors[32] / errors[64] < 2.1
+
+
+def _B_exact(f, n, x, y):
+    """B^n f at (x, y) on Chang's triangle from the definition (1), in Fractions."""
+    return sum((f(F(i, n), F(j, n)) * ref.basis(n, i, j, k, (x, y, 1 - x - y)) for i, j, k in ref.triples(n)), F(0))
+
+
+def test_C6_2_the_midpoint_test_fails_for_every_n_from_2_to_10():
+    f = lambda x, y: abs(x - y)  # noqa: E731
+    q, h = F(1, 4), F(1, 2)
+    for n in range(1, 11):
+        middle = _B_exact(f, n, q, q)
+        mean = (_B_exact(f, n, F(0), F(0)) + _B_exact(f, n, h, h)) / 2
+        assert (middle > mean) == (n >= 2), n
+        net = triangular.bernstein_net(f, n, fractions(CHANG), exact=True)
+        assert triangular.evaluate(net, fractions([q, q, h])) == middle
+    # n = 1: B^1 f = x + y, the plane through the corners; n = 3 (Exercise 6.3): 5/16 > 1/4
+    assert _B_exact(f, 1, q, q) == h
+    assert _B_exact(f, 3, q, q) == F(5, 16) and _B_exact(f, 3, h, h) == h and _B_exact(f, 3, F(0), F(0)) == 0
+
+
+def test_C6_2_along_the_diagonal_B2_is_2t_minus_2t2_and_the_net_is_a_roof():
+    f = lambda x, y: abs(x - y)  # noqa: E731
+    for t in (F(0), F(1, 8), F(1, 4), F(1, 3), F(1, 2)):
+        assert _B_exact(f, 2, t, t) == 2 * t - 2 * t * t
+    # Exercise 6.4: the net of degree 2 along x = y: (1/4, 1/4) is the midpoint of the edge between
+    # the nodes (1/2, 0) and (0, 1/2), so the net is their mean there: 0, 1/2, 0 -- not convex
+    net = {(i, j, k): f(F(i, 2), F(j, 2)) for i, j, k in ref.triples(2)}
+    at_quarter = (net[(1, 0, 1)] + net[(0, 1, 1)]) / 2
+    assert (net[(0, 0, 2)], at_quarter, net[(1, 1, 0)]) == (0, F(1, 2), 0)
+    assert at_quarter > (net[(0, 0, 2)] + net[(1, 1, 0)]) / 2
+
+
+def test_C6_3_nodes_of_S_n_plus_1_inside_the_downward_triangles_or_on_the_boundary():
+    for n in range(1, 10):
+        finer = ref.triples(n + 1)
+        boundary = [t for t in finer if min(t) == 0]
+        assert len(finer) == (n + 2) * (n + 3) // 2
+        assert len(boundary) == 3 * (n + 1) and len(finer) - len(boundary) == (n - 1) * n // 2
+        for i, j, k in boundary:
+            # (6) with one weight 0: a combination of (at most) two neighbouring nodes of S_n on an edge
+            terms = [(F(a, n + 1), v) for a, v in ((i, (i - 1, j, k)), (j, (i, j - 1, k)), (k, (i, j, k - 1))) if a]
+            point = [sum(w * F(v[c], n) for w, v in terms) for c in range(3)]
+            assert point == [F(i, n + 1), F(j, n + 1), F(k, n + 1)]
+            assert len(terms) in (1, 2) and all(min(v) >= 0 and 0 in v for _, v in terms)
+            if len(terms) == 2:  # neighbours: the two nodes differ by one step along the edge
+                (_, a), (_, b) = terms
+                assert sum(abs(x - y) for x, y in zip(a, b)) == 2
+        # the nodes of S_n cut the boundary into 3n segments: the edges of S_n(T) on the boundary
+        ijk = triangular.indices(n)
+        edges = {tuple(sorted(e)) for t in triangular.upward_triangles(n).tolist() for e in zip(t, t[1:] + t[:1])}
+        on_edge = [e for e in edges if any(ijk[e[0], c] == ijk[e[1], c] == 0 for c in range(3))]
+        assert len(on_edge) == 3 * n
+
+
+def test_C6_T6_2_abs_x_minus_y_difference_vanishes_on_the_boundary_exactly_for_even_n():
+    # the page: for even n the kink of |x - y| on T1T2 is a node, f is linear on every boundary
+    # segment and B^n f - B^(n+1) f vanishes on the boundary; inside it is positive for every n
+    f = lambda x, y: abs(x - y)  # noqa: E731
+    inside = [fractions(ref.random_point(rng(9 + s))) for s in range(6)]
+    for n in range(1, 11):
+        a, b = triangular.common_degree(triangular.bernstein_net(f, n, fractions(CHANG), exact=True),
+                                        triangular.bernstein_net(f, n + 1, fractions(CHANG), exact=True))
+        d = ref.unflat(list(a - b), n + 1)
+        on_boundary = [d[t] for t in d if min(t) == 0]
+        assert all(v >= 0 for v in d.values())
+        assert all(v == 0 for v in on_boundary) == (n % 2 == 0), n
+        for u in inside:
+            assert triangular.evaluate(a - b, u) > 0
+
+
+def test_C6_T6_2_exercise_6_5_max_0_u1_minus_half_strict_inside_for_n_3():
+    f = lambda u1, u2, u3: max(F(0), u1 - F(1, 2))  # noqa: E731
+    a, b = triangular.common_degree(triangular.bernstein_net(f, 3, exact=True), triangular.bernstein_net(f, 4, exact=True))
+    r = rng(13)
+    for _ in range(8):
+        assert triangular.evaluate(a - b, fractions(ref.random_point(r))) > 0
+    # a downward triangle of S_3 spans u1 from 1/3 to 2/3, across the crease u1 = 1/2 (that of (2, 1, 1))
+    nodes = triangular.nodes(3, exact=True)
+    spans = [sorted(nodes[t, 0].tolist()) for t in triangular.downward_triangles(3)]
+    assert [F(1, 3), F(2, 3), F(2, 3)] in spans and all(s[0] < F(1, 2) < s[-1] for s in spans if s[-1] > F(1, 2))
+
+
+def test_C6_4_exercise_6_6_minus_xy_satisfies_9_and_10_with_gaps_xy_over_n():
+    f = lambda x, y: -x * y  # noqa: E731
+    r = rng(10)
+    for n in range(1, 9):
+        for _ in range(3):
+            x, y, _z = ref.random_point(r)
+            assert _B_exact(f, n, x, y) - f(x, y) == x * y / n
+            assert _B_exact(f, n, x, y) - _B_exact(f, n + 1, x, y) == x * y / (n * (n + 1))
+
+
+def test_C6_T6_4_exercise_6_1_B_n_of_u1_u2_u3():
+    r = rng(11)
+    centroid = (F(1, 3),) * 3
+    for n in range(1, 9):
+        net = triangular.bernstein_net(lambda u1, u2, u3: u1 * u2 * u3, n, exact=True)
+        for u in [centroid] + [ref.random_point(r, inside=False) for _ in range(3)]:
+            assert triangular.evaluate(net, fractions(u)) == (1 - F(1, n)) * (1 - F(2, n)) * u[0] * u[1] * u[2]
+        assert triangular.evaluate(net, fractions(centroid)) < F(1, 27)  # (9) fails at the maximum 1/27
+
+
+def test_C6_T6_8_exercise_6_2_quadratic_forms_and_their_iterates():
+    r = rng(12)
+    for n in (1, 2, 3, 5):
+        m = [[F(int(r.integers(-9, 10)), 4) for _ in range(3)] for _ in range(3)]
+        m = [[(m[a][b] + m[b][a]) / 2 for b in range(3)] for a in range(3)]  # symmetric
+        q = lambda *u: sum(m[a][b] * u[a] * u[b] for a in range(3) for b in range(3))  # noqa: E731
+        plane = lambda *u: sum(m[a][a] * u[a] for a in range(3))  # noqa: E731
+        for k in (1, 2, 4):
+            net = triangular.iterate(q, n, k, exact=True)
+            for _ in range(2):
+                u = ref.random_point(r, inside=False)
+                expected = plane(*u) + (1 - F(1, n)) ** k * (q(*u) - plane(*u))
+                assert triangular.evaluate(net, fractions(u)) == expected
+        assert [q(*v) for v in np.eye(3, dtype=int).tolist()] == [m[a][a] for a in range(3)]  # q(T_a) = m_aa
+
+
+def test_C6_T6_8_the_iterates_of_u1_u2_by_B2_halve_the_coefficient_b110():
+    # the page's code cell: (B^2)^(k) (u1 u2) has the one coefficient b_110 = 2^-(k+1)
+    for k in (1, 2, 3, 10):
+        net = ref.unflat(list(triangular.iterate(lambda u1, u2, u3: u1 * u2, 2, k, exact=True)), 2)
+        assert net == {t: (F(1, 2 ** (k + 1)) if t == (1, 1, 0) else 0) for t in ref.triples(2)}
+
+
+def test_C6_T6_7_proof_steps_on_a_function_that_is_not_convex():
+    # Chang's proof of Ziegler's theorem: with the chord l through (x1, f(x1)), (x2, f(x2)), g = f - l
+    # vanishes at x1, x2, is positive between, has its leftmost maximum x0 inside, and
+    # B^n g - g = B^n f - f; so (12) for f would give (9) for g, which fails at x0
+    f = lambda x: x + x * x - 2 * x**3  # noqa: E731  (f'' = 2 - 12x < 0 for x > 1/6)
+    x1, x2 = 0.5, 1.0
+    assert f((x1 + x2) / 2) > (f(x1) + f(x2)) / 2  # (13)
+    l = lambda x: ((x2 - x) * f(x1) + (x - x1) * f(x2)) / (x2 - x1)  # noqa: E731  (14)
+    g = lambda x: f(x) - l(x)  # noqa: E731
+    t = np.linspace(x1, x2, 20001)
+    assert abs(g(x1)) < 1e-15 and abs(g(x2)) < 1e-15 and g((x1 + x2) / 2) > 0  # (15)
+    x0 = t[np.argmax(g(t))]
+    assert x1 < x0 < x2
+    s = np.linspace(0, 1, 101)
+    for n in (2, 5, 20):
+        np.testing.assert_allclose(operator.bernstein_polynomial(g, n, s) - g(s),
+                                   operator.bernstein_polynomial(f, n, s) - f(s), atol=1e-13)
+        assert operator.bernstein_polynomial(g, n, [x0])[0] < g(x0)  # (9) fails at x0, so (12) fails for f
