@@ -353,3 +353,109 @@ def test_sliders_show_as_many_decimals_as_their_stops_need_static_and_live():
     tenths = Slider("x", "x", -0.6, 1.6, 0.1, 0.5)
     assert tenths.bokeh_widget("x").format == "0[.]00" and tenths.ipywidget().readout_format == ".2f"
     assert Slider("n", "n", 1, 30, 1, 4).ipywidget().__class__.__name__ == "IntSlider"
+
+
+# -- column sliders without dragging, and a readout table keyed by them ----------------------
+
+def _table_figure(fid: str = "table-example"):
+    """Two column sliders set the heights of a 'line' y = h0 (1 - x) + h1 x; the readout says
+    whether the line stays >= 0 on [0, 1] (not linear in h: the page selects it from a table)."""
+    from cagd.plot import LinearMap
+
+    x = np.linspace(0, 1, 5)
+    M = np.column_stack([1 - x, x])
+
+    def verdict(h0, h1):
+        return f"min {min(h0, h1):g}: " + ("positive" if min(h0, h1) >= 0 else "negative somewhere")
+
+    def compute(heights=np.array([1.0, -1.0])):
+        h = np.asarray(heights, dtype=float)
+        return {"points": {"x": np.array([0.0, 1.0]), "y": h}, "line": {"x": x, "y": M @ h},
+                "readout": {"text": [verdict(h[0], h[1])]}}
+
+    controls = [ColumnSlider("h0", "h₀", -2, 2, 1, 1, live_step=0.1, column="y", index=0),
+                ColumnSlider("h1", "h₁", -1, 1, 0.5, -1, column="y", index=1)]
+    fig = Figure(fid, compute, controls, caption="c", alt="a line whose two end heights two sliders set, and a verdict")
+    from bokeh.plotting import figure as bokeh_figure
+
+    p = bokeh_figure()
+    p.line("x", "y", source=fig.source("line"))
+    fig.draggable(None, "points", {"heights": "y"}, maps=[LinearMap("line", "y", M)], pinned=("x",))
+    fig.readout_table("readout", ["h0", "h1"], verdict)
+    fig.layout = fig.with_readout("readout", p, preformatted=True)
+    return fig, verdict
+
+
+def test_readout_table_holds_every_combination_row_major_with_each_text_once():
+    fig, verdict = _table_figure()
+    codes, texts = fig.table_entries()
+    combos = list(itertools.product([-2, -1, 0, 1, 2], [-1, -0.5, 0, 0.5, 1]))
+    assert len(codes) == 25 and codes.dtype == np.uint8 and len(set(texts)) == len(texts)
+    for k, (h0, h1) in enumerate(combos):
+        assert texts[codes[k]] == verdict(h0, h1) == fig.compute(heights=[h0, h1])["readout"]["text"][0]
+    assert fig.table_entries() is fig.table_entries()  # computed once
+
+
+def test_column_sliders_without_a_drag_tool_and_the_table_in_the_page():
+    from bokeh.models import CustomJS, PointDrawTool
+
+    fig, _ = _table_figure()
+    assert fig.drag is not None and not fig.drag.tool
+    assert not [m for m in fig.layout.references() if isinstance(m, PointDrawTool)]
+    assert 'id="fig-table-example"' in static.html(fig)
+    from cagd.plot.fresh import FreshModels
+    from cagd.plot import callbacks
+
+    models = FreshModels(fig)
+    widgets = {c.name: c.bokeh_widget(f"{fig.id}/control/{c.name}") for c in fig.controls}
+    callbacks.readout_table(fig, models, widgets)
+    (cb,) = [c for c in widgets["h1"].js_property_callbacks["change:value"] if isinstance(c, CustomJS)]
+    assert cb.args["texts"] == fig.table_entries()[1] and cb.args["grids"] == [[-2, -1, 0, 1, 2], [-1, -0.5, 0, 0.5, 1]]
+    assert cb.args["source"] is models.sources["readout"] and "frame_index" in cb.code
+    assert widgets["h0"].js_property_callbacks["change:value"][0] is cb
+
+
+def test_readout_table_needs_column_sliders_and_a_text_source():
+    fig, verdict = _table_figure()
+    with pytest.raises(ValueError, match="keyed by column sliders"):
+        fig.readout_table("readout", ["nope"], verdict)
+    with pytest.raises(ValueError, match="needs a text column"):
+        fig.readout_table("line", ["h0"], verdict)
+
+
+def test_live_step_gives_the_notebook_a_finer_slider_than_the_page():
+    fig, verdict = _table_figure()
+    s = fig.controls[0]
+    assert s.grid == [-2, -1, 0, 1, 2] and s.bokeh_widget("x").step == 1
+    w = s.ipywidget()
+    assert w.__class__.__name__ == "FloatSlider" and w.step == 0.1 and w.readout_format == ".2f"
+    with pytest.raises(ValueError, match="live_step"):
+        Slider("x", "x", 0, 1, 0.5, 0, live_step=0.75)
+    box = live.widget(fig)
+    box.cagd_controls["h0"].value = -0.3  # off the page's grid: compute decides
+    assert box.cagd_sources["readout"].data["text"] == [verdict(-0.3, -1.0)]
+    np.testing.assert_allclose(box.cagd_sources["line"].data["y"], np.linspace(-0.3, -1.0, 5))
+
+
+def test_preformatted_readout_keeps_its_rows():
+    fig, _ = _table_figure()
+    (div,) = [m for m in fig.layout.references() if isinstance(m, Div)]
+    assert div.styles["white-space"] == "pre" and div.styles["font-family"] == "monospace"
+
+
+@pytest.mark.parametrize("fid", [f for f in FIGURE_IDS if REGISTRY[f]().table is not None])
+def test_readout_tables_of_the_book_are_compute(fid):
+    fig = REGISTRY[fid]()
+    codes, texts = fig.table_entries()
+    sliders = fig.table.sliders
+    rng = np.random.default_rng(5)
+    combos = list(itertools.product(*[c.grid for c in sliders]))
+    assert len(codes) == len(combos)
+    for k in rng.integers(0, len(combos), 25):
+        data = dict(fig.sources[fig.drag.points].data)
+        for c, v in zip(sliders, combos[k]):
+            column = np.array(data[c.column], dtype=float)
+            column[c.index] = v
+            data[c.column] = column
+        expected = fig.compute(**fig.drag_values(data))[fig.table.source]["text"][0]
+        assert texts[codes[k]] == expected, combos[k]

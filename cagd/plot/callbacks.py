@@ -14,7 +14,7 @@ from .figure import Figure
 from .fresh import FreshModels
 from .js import code
 
-__all__ = ["drag", "handles", "column_slider"]
+__all__ = ["drag", "handles", "column_slider", "readout_table"]
 
 
 def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_sets: list) -> CustomJS:
@@ -57,3 +57,16 @@ def column_slider(fig: Figure, models: FreshModels, control, widget) -> None:
         args=dict(points=models.sources[fig.drag.points], slider=widget, column=control.column,
                   index=control.index),
         code=code("column_slider")))
+
+
+def readout_table(fig: Figure, models: FreshModels, widgets: dict) -> None:
+    """The column sliders of the figure's readout table select its text (js/readout_table.js):
+    ``widgets`` are the page's sliders by control name."""
+    t = fig.table
+    codes, texts = fig.table_entries()
+    controls = [widgets[c.name] for c in t.sliders]
+    callback = CustomJS(args=dict(controls=controls, grids=[c.widget_grid for c in t.sliders], codes=codes,
+                                  texts=texts, source=models.sources[t.source]),
+                        code=code("readout_table"))
+    for w in controls:
+        w.js_on_change("value", callback)

@@ -39,8 +39,8 @@ from bokeh.models import ColumnDataSource, CustomJS, Div, PointDrawTool
 
 from .js import code
 
-__all__ = ["Slider", "ColumnSlider", "Choice", "LinearMap", "Handles", "Drag", "Figure", "REGISTRY", "register",
-           "stop_label", "same_values", "same_data"]
+__all__ = ["Slider", "ColumnSlider", "Choice", "LinearMap", "Handles", "Drag", "ReadoutTable", "Figure", "REGISTRY",
+           "register", "stop_label", "same_values", "same_data"]
 
 #: figure id -> builder (a function with defaults for every argument); filled by @register.
 REGISTRY: dict[str, Callable[[], "Figure"]] = {}
@@ -73,6 +73,8 @@ class Slider:
 
     ``extra`` adds special values between the grid's stops (λ0 = 4(√2 − 1)/3 on a λ slider, say);
     such a slider moves over the index of its stops and shows the value through a formatter.
+    ``live_step``: a finer step for the notebook's slider (live mode computes at any value; the
+    static page keeps the grid, over which it precomputes).
     """
 
     name: str  # the keyword of ``compute``
@@ -82,8 +84,11 @@ class Slider:
     step: float
     value: float
     extra: tuple = ()
+    live_step: float | None = None
 
     def __post_init__(self):
+        if self.live_step is not None and (self.extra or not 0 < self.live_step <= self.step):
+            raise ValueError(f"slider {self.name!r}: live_step must lie in (0, step] and takes no extra stops")
         if not self.step > 0 or not self.end > self.start:
             raise ValueError(f"slider {self.name!r} needs start < end and step > 0")
         count = round((self.end - self.start) / self.step)
@@ -147,12 +152,14 @@ class Slider:
         if self.extra:
             return widgets.SelectionSlider(options=[(stop_label(v), v) for v in self.grid], value=self.value,
                                            description=self.label, continuous_update=True, layout=layout)
-        if self.integer:
+        if self.integer and self.live_step is None:
             return widgets.IntSlider(value=self.value, min=self.start, max=self.end, step=self.step,
                                      description=self.label, continuous_update=True, layout=layout)
-        return widgets.FloatSlider(value=self.value, min=self.start, max=self.end, step=self.step,
+        step = self.step if self.live_step is None else self.live_step
+        decimals = max(self.decimals, len(f"{step:.6f}".rstrip("0").split(".")[1]))
+        return widgets.FloatSlider(value=self.value, min=self.start, max=self.end, step=step,
                                    description=self.label, continuous_update=True, layout=layout,
-                                   readout_format=f".{self.decimals}f")
+                                   readout_format=f".{decimals}f")
 
 
 @dataclass
@@ -271,6 +278,22 @@ class Drag:
     pinned: dict  # columns that stay put, e.g. {"x": i/n}
     maps: list  # LinearMap
     handles: Handles | None = None  # when the reader drags these instead of the points
+    tool: bool = True  # False: no drag tool, the points move only through ColumnSliders
+
+
+@dataclass
+class ReadoutTable:
+    """A readout that column sliders select from a table (see :meth:`Figure.readout_table`).
+
+    ``text(**values)`` gives the line for the sliders' values (by slider name); the static page
+    holds it for every combination of their stops, as ``codes`` (one small integer per
+    combination, row-major over ``sliders`` in order, as js/frame_index.js counts) into the list
+    of distinct ``texts`` (:meth:`Figure.table_entries`).
+    """
+
+    source: str
+    sliders: list  # the ColumnSliders, in the order that keys the table
+    text: Callable[..., str]
 
 
 class Figure:
@@ -287,6 +310,8 @@ class Figure:
         self.sources: dict[str, ColumnDataSource] = {}
         self.layout = None
         self.drag: Drag | None = None
+        self.table: ReadoutTable | None = None
+        self._table_entries = None
         self._initial = compute(**self.initial_values())
 
     # -- the controls -------------------------------------------------------------------------
@@ -344,12 +369,22 @@ class Figure:
         after a drag. The figure's frame controls may only choose the matrices of the maps
         (``LinearMap.matrix`` as a function of them). With ``handles`` (:class:`Handles`) the
         reader drags those instead, and they set a column of the points.
+
+        With ``plot=None`` nothing is dragged: the points move only through the figure's
+        column sliders (:class:`ColumnSlider`; the maps follow them), so that a :meth:`readout_table`
+        keyed by those sliders always describes what is drawn.
         """
         src = self.source(points)
-        plot.name = f"{self.id}/drag-plot"  # lets the browser tests find where to drag
         params = {k: (v,) if isinstance(v, str) else tuple(v) for k, v in parameters.items()}
         self.drag = Drag(points, params, {c: np.asarray(src.data[c], dtype=float) for c in pinned},
-                         list(maps), handles)
+                         list(maps), handles, tool=plot is not None)
+        if plot is None:
+            if handles is not None:
+                raise ValueError(f"figure {self.id!r}: handles need a plot to be dragged in")
+            for m in self.drag.maps:
+                self.source(m.target)
+            return
+        plot.name = f"{self.id}/drag-plot"  # lets the browser tests find where to drag
         for m in self.drag.maps:
             self.source(m.target)  # create it, or fail early with a clear message
         dragged = src
@@ -365,15 +400,59 @@ class Figure:
         plot.toolbar.active_tap = tool
         plot.toolbar.active_drag = tool
 
-    def with_readout(self, source: str, layout):
+    def readout_table(self, source: str, sliders, text: Callable[..., str]):
+        """Let the column sliders ``sliders`` (names) select the text of ``source`` in the static page.
+
+        A drag figure's readout is not linear in the points, so the static page cannot compute
+        it: ``text(**values)`` (which must be what ``compute`` puts in ``source`` for the points
+        those slider values give) is evaluated in Python for every combination of the sliders'
+        stops, and the page only *selects* the entry of the current positions
+        (js/readout_table.js). Live mode needs no table: ``compute`` gives the text for any value.
+        Keep the grid small (the table has the product of the sliders' stop counts) and the
+        distinct texts few (one small integer per combination is sent, and each text once).
+        """
+        by_name = {c.name: c for c in self.column_sliders}
+        missing = [name for name in sliders if name not in by_name]
+        if missing or not sliders:
+            raise ValueError(f"figure {self.id!r}: a readout table is keyed by column sliders of the figure; "
+                             f"got {list(sliders)} (not column sliders: {missing})")
+        if "text" not in self.source(source).data:
+            raise ValueError(f"figure {self.id!r}: the readout table's source {source!r} needs a text column")
+        self.table = ReadoutTable(source, [by_name[name] for name in sliders], text)
+        self._table_entries = None
+
+    def table_entries(self) -> tuple[np.ndarray, list[str]]:
+        """The readout table as the page holds it: ``(codes, texts)``, with the text of the k-th
+        combination of stops (row-major) ``texts[codes[k]]``. Computed once per figure."""
+        if self._table_entries is None:
+            t = self.table
+            names = [c.name for c in t.sliders]
+            texts, index, codes = [], {}, []
+            for combo in itertools.product(*[c.grid for c in t.sliders]):
+                line = t.text(**dict(zip(names, combo)))
+                if line not in index:
+                    index[line] = len(texts)
+                    texts.append(line)
+                codes.append(index[line])
+            dtype = np.uint8 if len(texts) <= 256 else np.uint16 if len(texts) <= 65536 else np.uint32
+            self._table_entries = (np.array(codes, dtype=dtype), texts)
+        return self._table_entries
+
+    def with_readout(self, source: str, layout, *, preformatted: bool = False):
         """``layout`` under a line of text that shows ``source``'s ``text`` column.
 
         The text is a DOM element (readable by screen readers, never clipped by a plot), kept
         in step with the source by a BokehJS link, so frames, live updates and drags all move it.
+        With ``preformatted`` the text keeps its line breaks and spaces, in a monospaced font
+        (matrices written in rows).
         """
         src = self.source(source)
+        styles = {"font-size": "0.95em", "font-variant-numeric": "tabular-nums"}
+        if preformatted:
+            styles.update({"white-space": "pre", "font-family": "monospace", "font-size": "0.85em",
+                           "overflow-x": "auto", "max-width": "100%"})
         div = Div(text=html.escape(src.data["text"][0], quote=False), name=f"{self.id}/readout/{source}",
-                  styles={"font-size": "0.95em", "font-variant-numeric": "tabular-nums"},
+                  styles=styles,
                   tags=[src])  # keeps the source in the document even where no glyph draws it
         src.js_on_change("data", CustomJS(args=dict(div=div, source=src), code=code("readout")))
         return column(div, layout, sizing_mode="stretch_width")

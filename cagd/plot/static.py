@@ -36,6 +36,8 @@ def html(fig: Figure) -> str:
         callback = callbacks.drag(fig, models, frame_widgets, grids, fig.matrix_sets())
         for c in fig.column_sliders:
             callbacks.column_slider(fig, models, c, widgets[c.name])
+        if fig.table is not None:
+            callbacks.readout_table(fig, models, widgets)
     elif fig.column_sliders:
         raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
     elif frame_widgets:

@@ -264,7 +264,7 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
         try:
             for fid in ids:
                 fig = REGISTRY[fid]()
-                if fig.drag is None:
+                if fig.drag is None or not fig.drag.tool:  # (points set by column sliders only)
                     continue
                 # the reader drags the points, or the handles that set one of their columns; in a
                 # 3-D view, the projected net points ("screen/points"), which lift the world heights

@@ -11,7 +11,7 @@ from pathlib import Path
 
 _HERE = Path(__file__).parent
 #: helpers a callback calls, prepended to its body
-_NEEDS = {"frames": ("frame_index",), "drag": ("frame_index",)}
+_NEEDS = {"frames": ("frame_index",), "drag": ("frame_index",), "readout_table": ("frame_index",)}
 
 
 @cache
