@@ -14,6 +14,8 @@ parts:
     chapters:
       - file: book/triangular-patches
       - file: book/triangle-bernstein
+      - file: book/triangle-positivity
+      - file: book/triangle-convexity
   - caption: Back matter
     chapters:
       - file: book/bibliography
