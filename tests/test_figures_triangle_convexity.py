@@ -284,3 +284,141 @@ def test_C8_6_grandine_numbers():
     assert all(x == F(1, 3) for x in convexity.second_differences(net).ravel())
     assert o.forced[:, 1].tolist() == [F(-2, 3)] * 2 and not o.neighbour_can_be_convex
     assert u_star.tolist() == [-1, F(-1, 2), F(5, 2)]
+
+
+# -- C8.4 net lines ---------------------------------------------------------------------------------------
+
+def lines_by_indices(net, d):
+    """Net line m of direction d from the (i, j, k) of the net (Chang C8.4): d = 3 holds k = n - m, i ascending;
+    d = 1 holds i = n - m, j ascending; d = 2 holds j = n - m, k ascending."""
+    n = triangular.degree(net)
+    b = {tuple(t): x for t, x in zip(triangular.indices(n).tolist(), net)}
+    out = []
+    for m in range(n + 1):
+        if d == 3:
+            out.append([b[(s, m - s, n - m)] for s in range(m + 1)])
+        elif d == 1:
+            out.append([b[(n - m, s, m - s)] for s in range(m + 1)])
+        else:
+            out.append([b[(m - s, n - m, s)] for s in range(m + 1)])
+    return out
+
+
+def bernstein_sum(coefficients, t):
+    m = len(coefficients) - 1
+    return sum(float(c) * math.comb(m, l) * t ** l * (1 - t) ** (m - l) for l, c in enumerate(coefficients))
+
+
+def node_xyz(net, triple):
+    n = triangular.degree(net)
+    b = {tuple(t): x for t, x in zip(triangular.indices(n).tolist(), net)}
+    xy = np.array(triple, dtype=float) / n @ tp.DOMAIN
+    return [xy[0], xy[1], float(b[tuple(triple)])]
+
+
+@pytest.mark.parametrize("name", list(tc.NET_LINE_NETS))
+@pytest.mark.parametrize("d", tc.DIRECTIONS)
+def test_C8_4_net_lines_figure_draws_the_lines_and_their_polygons(name, d):
+    fig = tc.net_lines_figure()
+    shown = fig.compute(net=name, direction=d)
+    net, d = tc.NET_LINE_NETS[name], int(d)
+    lines = lines_by_indices(net, d)
+    # the surface is the patch
+    np.testing.assert_allclose(shown["surface"]["z"], trinomial(net, triangular.nodes(tp.SAMPLES)), atol=1e-12)
+    # the highlighted 3-D curves: line m through its net points, in order
+    n = 3
+    for m in range(1, n + 1):
+        triples = [(s, m - s, n - m) if d == 3 else (n - m, s, m - s) if d == 1 else (m - s, n - m, s)
+                   for s in range(m + 1)]
+        expected = np.array([node_xyz(net, t) for t in triples])
+        got = np.column_stack([shown[f"line {m}"][c] for c in "xyz"])
+        np.testing.assert_allclose(got, expected, atol=1e-12)
+    # the other lines: those of the two other directions
+    others = sorted(tuple(np.round(np.asarray(shown[f"other {k}"]["z"], float), 9)) for k in range(tc.OTHER_LINES))
+    expected = sorted(tuple(np.round([float(x) for x in line], 9)) for e in (1, 2, 3) if e != d
+                      for line in lines_by_indices(net, e)[1:])
+    assert others == expected
+    # the flat plot: the coefficients as polygons over [0, 1], and their Bernstein polynomials
+    t = np.linspace(0, 1, tc.LINE_SAMPLES)
+    for m, line in enumerate(lines):
+        np.testing.assert_allclose(shown["polygons"]["ys"][m], [float(x) for x in line])
+        np.testing.assert_allclose(shown["polygons"]["xs"][m], np.linspace(0, 1, m + 1))
+        np.testing.assert_allclose(shown["line curves"]["ys"][m], bernstein_sum(line, t), atol=1e-12)
+    assert shown["polygons"]["color"] == shown["line curves"]["color"]
+    # the readout: (24) on every line, and the net's (weak) convexity
+    text = shown["readout"]["text"][0]
+    convex_lines = all(line[l] - 2 * line[l + 1] + line[l + 2] >= 0 for line in lines for l in range(len(line) - 2))
+    assert text.startswith(f"all net lines of direction {d} are convex") == convex_lines
+    assert text.startswith("not all net lines") == (not convex_lines)
+    weak = "not weakly convex" not in text
+    if weak:  # C8.4: a weakly convex net has convex net lines in all three directions
+        assert convex_lines
+    assert weak == (name in list(tc.NET_LINE_NETS)[:2])
+    assert ("the net is convex" in text) == (name == list(tc.NET_LINE_NETS)[0])
+
+
+def test_C8_4_net_lines_numbers():
+    """The saddle 2u1u2 fails (24) in direction 3 only, by -2/3; Chang's cubic in directions 1 and 2."""
+    saddle = tc.NET_LINE_NETS["2u₁u₂: a saddle"]
+    text = tc.net_lines_figure().compute(net="2u₁u₂: a saddle", direction="3")["readout"]["text"][0]
+    assert "line 2: second differences −2/3; line 3: second differences −2/3, −2/3" in text
+    assert [convexity.net_lines_convex(saddle, d) for d in (1, 2, 3)] == [True, True, False]
+    cubic = tc.NET_LINE_NETS["Chang's cubic (C5.T5.1)"]
+    assert [convexity.net_lines_convex(cubic, d) for d in (1, 2, 3)] == [False, False, True]
+    assert len(tc.net_lines_figure().frame_values()) == 12
+
+
+# -- C8.6 Grandine -----------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("star", list(tc.GRANDINE_STARS))
+def test_C8_6_grandine_figure_forced_rows_and_readout(star):
+    fig = tc.grandine_figure()
+    shown = fig.compute(star=star)
+    u_star = tc.GRANDINE_STARS[star]
+    b = tc.GRANDINE_NET
+    # the neighbour's net: rows 0 and 1 are the extension, recomputed by interpolation
+    Q = np.array([[float(x) for x in u_star], [0, 1, 0], [0, 0, 1]])
+    ext = np.linalg.solve(triangular.basis_matrix(3, triangular.nodes(3)), trinomial(b, triangular.nodes(3) @ Q))
+    v = triangular.nodes(tc.JOIN_SAMPLES)
+    z = shown["surface"]["z"]
+    np.testing.assert_allclose(z[:len(v)], trinomial(b, v), atol=1e-9)
+    c = np.asarray(shown["net"]["z"][10:], dtype=float)
+    i = triangular.indices(3)[:, 0]
+    np.testing.assert_allclose(c[i <= 1], ext[i <= 1], atol=1e-9)
+    np.testing.assert_allclose(z[len(v):], trinomial(c, v), atol=1e-9)
+    assert sorted(np.round(shown["forced rows"]["z"], 9)) == sorted(np.round(c[i <= 1], 9))
+    # the forced differences Delta_2 c_0jk, Delta_3 c_0jk (j + k = 1), written out
+    cc = {tuple(t): x for t, x in zip(triangular.indices(3).tolist(), ext)}
+    forced = []
+    for j, k in ((1, 0), (0, 1)):
+        d2 = cc[(0, j + 2, k)] + cc[(1, j, k + 1)] - cc[(0, j + 1, k + 1)] - cc[(1, j + 1, k)]
+        d3 = cc[(0, j, k + 2)] + cc[(1, j + 1, k)] - cc[(1, j, k + 1)] - cc[(0, j + 1, k + 1)]
+        forced.append((d2, d3))
+    text = shown["readout"]["text"][0]
+    shown_forced = _numbers_in(text.split("forced by C1: Δ₂c, Δ₃c = ")[1].split(";  ")[0])
+    np.testing.assert_allclose([float(x) for x in shown_forced], np.ravel(forced), atol=1e-9)
+    negative = min(np.ravel(forced)) < -1e-9
+    assert ("no C1 neighbour's net can be convex" in text) == negative
+    assert ("the neighbour's net can be convex" in text) == (not negative)
+    # the quadrilateral T1 T2 T* T3 is convex iff u2*, u3* >= 0
+    assert ("T₁T₂T*T₃ is convex" in text) == (u_star[1] >= 0 and u_star[2] >= 0)
+    assert negative == (not (u_star[1] >= 0 and u_star[2] >= 0))
+
+
+def _numbers_in(text):
+    return [F(x.replace("−", "-")) for x in re.findall(r"−?\d+(?:/\d+)?", text)]
+
+
+def test_C8_6_grandine_figure_numbers():
+    text = tc.grandine_figure().compute(star="T* = (−1, −1/2, 5/2) (Grandine's example)")["readout"]["text"][0]
+    assert "Δ₂c, Δ₃c = (4/3, −2/3); (4/3, −2/3)" in text and "cannot" not in text
+    assert "no C1 neighbour's net can be convex" in text
+
+
+def test_C8_4_and_C8_6_new_figures_have_captions_alt_texts_and_are_on_the_page():
+    for builder, fid in ((tc.net_lines_figure, "C8.4-net-lines"), (tc.grandine_figure, "C8.6-grandine")):
+        fig = builder()
+        assert fig.id == fid
+        assert len(fig.caption) > 200 and len(fig.alt) > 150
+        assert f"show(figures.{builder.__name__}())" in PAGE
+        assert getattr(fig, "view", None) is not None

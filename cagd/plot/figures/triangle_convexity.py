@@ -25,7 +25,7 @@ from fractions import Fraction
 import numpy as np
 from bokeh.models import ColumnDataSource, Label
 
-from ... import barycentric, convexity, triangular
+from ... import barycentric, bernstein, convexity, triangular
 from .. import style, view3d
 from ..figure import Choice, Figure, register
 from .triangular_patches import (CHANG_CUBIC, CUBIC_CAMERA, DOMAIN, DOMAIN_VIEW_WIDTH, PIECE_COLOURS, SAMPLES,
@@ -331,5 +331,193 @@ def split_figure(point: str = "the centroid (1/3, 1/3, 1/3) (figs. 8.14, 8.15)")
     flat.patches("xs", "ys", source=fig.source("failing"), fill_color=FAIL, fill_alpha=0.55, line_color=FAIL,
                  line_width=1)
     fig.layout = fig.with_readout("readout", view.beside(flat))
+    fig.view = view
+    return fig
+
+
+# -- C8.4: net lines ----------------------------------------------------------------------------------
+
+#: cubic nets (b300, b210, b201, b120, b111, b102, b030, b021, b012, b003), exact
+NET_LINE_NETS = {
+    "u₁² + u₂² + u₃²: a convex net": SPLIT_CUBIC,
+    "−u₁² + 2u₂² + 2u₃² (C8.3): weakly convex": triangular.elevate(_exact([-1, 0, 0, 2, 0, 2])),
+    "2u₁u₂: a saddle": triangular.elevate(_exact([0, 1, 0, 0, 0, 0])),
+    "Chang's cubic (C5.T5.1)": _exact(CHANG_CUBIC.astype(int)),
+}
+DIRECTIONS = ["1", "2", "3"]
+LINE_COLOURS = style.SERIES[:4]  # line m = 0..3 of the chosen direction
+OTHER_LINES = 2 * 3  # the lines 1..3 of the two other directions (line 0 is a point)
+NET_LINE_BOUNDS = ((0, 1), (0, 0.87), (-1.2, 4.2))
+LINE_SAMPLES = 41
+
+
+def _points3d(net) -> np.ndarray:
+    """The net's control points (x, y, z) as a net of 3-vectors, for :func:`convexity.net_lines`."""
+    cols = net_columns(_float(net))
+    return np.column_stack([cols["x"], cols["y"], cols["z"]])
+
+
+def _polyline(points) -> dict:
+    return {"x": points[:, 0], "y": points[:, 1], "z": points[:, 2]}
+
+
+def net_line_readout(net, direction: int) -> str:
+    lines = convexity.net_lines(net, direction)
+    bad = []
+    for m, row in enumerate(lines):
+        second = [row[l] - 2 * row[l + 1] + row[l + 2] for l in range(len(row) - 2)]
+        if any(x < 0 for x in second):
+            bad.append(f"line {m}: second differences {', '.join(fmt(x) for x in second)}")
+    sub = str(direction).translate(_SUB)
+    if convexity.net_lines_convex(net, direction):
+        text = (f"all net lines of direction {direction} are convex, so the patch is convex along every "
+                f"line u{sub} = const")
+    else:
+        text = f"not all net lines of direction {direction} are convex ({'; '.join(bad)})"
+    weak = "weakly convex" if convexity.is_weakly_convex_net(net) else "not weakly convex"
+    own = "convex" if convexity.is_convex_net(net) else "not convex"
+    return f"{text};  the net is {own}, {weak}"
+
+
+@register("C8.4-net-lines")
+def net_lines_figure(net: str = "−u₁² + 2u₂² + 2u₃² (C8.3): weakly convex", direction: str = "3"):
+    """C8.4, C8.T8.6, Chang fig. 8.4: the net lines of one direction, as polylines and as Bernstein polygons."""
+    n = 3
+    u = triangular.nodes(SAMPLES)
+    t = np.linspace(0.0, 1.0, LINE_SAMPLES)
+
+    def compute(net, direction):
+        b, d = NET_LINE_NETS[net], int(direction)
+        rows = convexity.net_lines(b, d)
+        points = _points3d(b)
+        shown = convexity.net_lines(points, d)
+        others = [convexity.net_lines(points, e)[1:] for e in (1, 2, 3) if e != d]
+        out = {"surface": surface_columns(_float(b), u), "net": net_columns(_float(b))}
+        for m in range(1, n + 1):
+            out[f"line {m}"] = _polyline(shown[m])
+        for k, p in enumerate(line for group in others for line in group):
+            out[f"other {k}"] = _polyline(p)
+        out["polygons"] = {"xs": [np.linspace(0.0, 1.0, len(r)) for r in rows], "ys": [_float(r) for r in rows],
+                           "color": LINE_COLOURS}
+        out["polygon points"] = {"x": np.concatenate([np.linspace(0.0, 1.0, len(r)) for r in rows]),
+                                 "y": np.concatenate([_float(r) for r in rows]),
+                                 "color": [LINE_COLOURS[m] for m, r in enumerate(rows) for _ in r]}
+        out["line curves"] = {"xs": [t] * len(rows), "ys": [bernstein.evaluate(_float(r), t) for r in rows],
+                              "color": LINE_COLOURS}
+        out["readout"] = {"text": [net_line_readout(b, d)]}
+        return out
+
+    controls = [Choice("net", "cubic patch", list(NET_LINE_NETS), net),
+                Choice("direction", "direction", DIRECTIONS, direction)]
+    fig = Figure("C8.4-net-lines", compute, controls,
+                 caption="The net lines of a cubic B-net (Chang's fig. 8.4). Choose a patch and a direction: the "
+                         "net lines of that direction, the polylines of the net over the lines u_d = k/3, are drawn "
+                         "in colour in the 3-D view (line m has m + 1 points: lines 1, 2, 3 in vermilion, green and "
+                         "orange; line 0 is a corner point, blue beside; the other net lines are black). Beside "
+                         "the view, each "
+                         "line's coefficients are drawn as a Bernstein control polygon over [0, 1], in the same "
+                         "colour, with its polynomial. A net line is convex when its polygon has no downward "
+                         "kink, inequality (24); by Theorem 8.6 the patch is then convex along every line "
+                         "u_d = const. The weakly convex net of C8.3 has convex lines in all three directions "
+                         "although its net is not convex; the saddle and Chang's cubic have a direction whose "
+                         "lines are not. The line "
+                         "above says what cagd finds. Drag in the view, or use the sliders, to turn it.",
+                 alt="Two menus choose one of four cubic patches and a direction 1, 2 or 3; a shaded curved "
+                     "triangular surface with its ten control points in a 3-D view, the net lines of the chosen "
+                     "direction traced in blue, vermilion, green and orange and the other net lines in black; "
+                     "beside it a small plot of the same lines as control polygons with their polynomial "
+                     "curves in the same colours; a line of text says whether all lines of that direction "
+                     "are convex and whether the net is convex and weakly convex.")
+    curves = {f"line {m}": LINE_COLOURS[m] for m in range(1, n + 1)}
+    curves.update({f"other {k}": view3d.NET for k in range(OTHER_LINES)})
+    view = view3d.surface_view(fig, surface="surface", triangles=triangular.subtriangles(SAMPLES).astype(np.int64),
+                               net="net", net_lines=[], curves=curves, bounds=NET_LINE_BOUNDS, z_scale=0.35,
+                               azimuth=-120, elevation=35, title="the net lines of one direction")
+    flat = style.new_plot("as Bernstein polygons", x_range=(-0.05, 1.05), y_range=(-1.2, 4.2),
+                          tools="", height=1, x_label="t")
+    flat.sizing_mode = "fixed"
+    flat.width, flat.height = DOMAIN_VIEW_WIDTH, 260
+    flat.multi_line("xs", "ys", source=fig.source("line curves"), line_color="color", line_width=style.CURVE_WIDTH)
+    flat.multi_line("xs", "ys", source=fig.source("polygons"), line_color="color", line_width=style.POLYGON_WIDTH,
+                    line_dash="dashed")
+    flat.scatter("x", "y", source=fig.source("polygon points"), line_color="color", fill_color="white",
+                 line_width=2, size=style.POINT_SIZE)
+    fig.layout = fig.with_readout("readout", view.beside(flat))
+    fig.view = view
+    return fig
+
+
+# -- C8.6: Grandine's example ---------------------------------------------------------------------------
+
+GRANDINE_NET, GRANDINE_STAR, _ = convexity.grandine_example(3)
+GRANDINE_STARS = {
+    "T* = (−1, −1/2, 5/2) (Grandine's example)": GRANDINE_STAR,
+    "T* = (−1, 5/2, −1/2)": _exact([-1, F(5, 2), F(-1, 2)]),
+    "T* = (−1, 1, 1): a convex quadrilateral": _exact([-1, 1, 1]),
+}
+GRANDINE_FLOOR = 0.0
+
+
+def grandine_readout(o) -> str:
+    star = ", ".join(fmt(x) for x in o.u_star)
+    quad = "convex" if o.quadrilateral_convex else "not convex"
+    own = "; ".join(f"({fmt(a)}, {fmt(b)}, {fmt(c)})" for a, b, c in o.own)
+    forced = "; ".join(f"({fmt(a)}, {fmt(b)})" for a, b in o.forced)
+    text = (f"T* = ({star}): T₁T₂T*T₃ is {quad};  at the edge, b's Δ₂b, Δ₃b, (Δ₂ + Δ₃)b = {own};  "
+            f"forced by C1: Δ₂c, Δ₃c = {forced};  ")
+    if o.neighbour_can_be_convex:
+        return text + "no forced difference is negative: the neighbour's net can be convex"
+    planar = "" if o.coplanar else " (the seven points of fig. 8.13 are not coplanar)"
+    return text + "a forced difference is negative: no C1 neighbour's net can be convex" + planar
+
+
+@register("C8.6-grandine")
+def grandine_figure(star: str = "T* = (−1, −1/2, 5/2) (Grandine's example)"):
+    """C8.6, Chang figs 8.12, 8.13: Grandine's obstruction to convex nets joined C1."""
+    n = triangular.degree(GRANDINE_NET)
+    v = triangular.nodes(JOIN_SAMPLES)
+    m = triangular.count(JOIN_SAMPLES)
+    size = triangular.count(n)
+    tri = triangular.subtriangles(JOIN_SAMPLES).astype(np.int64)
+    lines = net_lines(n)
+    own = surface_columns(_float(GRANDINE_NET), v)
+    own_net = net_columns(_float(GRANDINE_NET))
+
+    def compute(star):
+        u_star = GRANDINE_STARS[star]
+        o = convexity.c1_obstruction(GRANDINE_NET, u_star)
+        c = convexity.join(GRANDINE_NET, u_star, 1)  # rows 0, 1 forced; the others from the extension
+        T = star_triangle(u_star)
+        theirs, their_net = surface_columns(_float(c), v, T), net_columns(_float(c), T)
+        path = row_path(n, 1)
+        floor = np.array([DOMAIN[1], DOMAIN[0], DOMAIN[2], T[0], DOMAIN[1], DOMAIN[2]])  # T2 T1 T3 T* T2 T3
+        return {"surface": {k: np.concatenate([own[k], theirs[k]]) for k in own},
+                "net": {k: np.concatenate([own_net[k], their_net[k]]) for k in own_net},
+                "forced rows": {k: their_net[k][path] for k in their_net},
+                "domain": {"x": floor[:, 0], "y": floor[:, 1], "z": np.full(len(floor), GRANDINE_FLOOR)},
+                "readout": {"text": [grandine_readout(o)]}}
+
+    fig = Figure("C8.6-grandine", compute, [Choice("star", "T*", list(GRANDINE_STARS), star)],
+                 caption="Grandine's example (Chang's figs. 8.12, 8.13). The convex, nowhere flat cubic net of "
+                         "u₁² + u₂² + u₃² (sky blue) lives over T₁T₂T₃; a neighbour (yellow) over T*T₂T₃ joins "
+                         "it C1 across T₂T₃, so its rows 0 and 1 (vermilion) are forced; its top rows are those "
+                         "of the natural extension. The domain is drawn grey underneath. With Grandine's "
+                         "T* = (−1, −1/2, 5/2) the quadrilateral T₁T₂T*T₃ is not convex, and the forced second "
+                         "differences Δ₃c of the neighbour's net are −2/3 < 0: no C1 neighbour can have a convex "
+                         "net, whatever its free rows. The second T* is the mirror case; the third makes the "
+                         "quadrilateral convex, and then nothing forbids a convex neighbour. The line above gives "
+                         "cagd's numbers. Drag in the view to turn it.",
+                 alt="Two curved triangular surfaces, sky blue and yellow, meeting along a common edge above a "
+                     "grey quadrilateral domain, each with its black control net of ten points; the two rows of "
+                     "the yellow net nearest the edge are traced in vermilion; a menu chooses the point T*; a "
+                     "line of text gives the second differences of both nets at the edge and says whether the "
+                     "neighbour's net can be convex.")
+    view = view3d.surface_view(fig, surface="surface", triangles=np.vstack([tri, tri + m]),
+                               fronts=[JOIN_COLOURS[0]] * len(tri) + [JOIN_COLOURS[1]] * len(tri),
+                               net="net", net_lines=[line + k * size for k in range(2) for line in lines],
+                               points=False, curves={"forced rows": FAIL, "domain": style.GUIDE},
+                               bounds=((0, 2.3), (-0.45, 2.2), (GRANDINE_FLOOR, 7.6)),
+                               z_scale=0.15, azimuth=-60, elevation=20, title="a C1 neighbour of a convex net")
+    fig.layout = fig.with_readout("readout", view.layout)
     fig.view = view
     return fig
