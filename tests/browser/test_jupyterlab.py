@@ -414,7 +414,12 @@ def test_live_slider_recomputes_in_jupyterlab():
         np.testing.assert_allclose(after[0]["y"], expected, rtol=0, atol=1e-12)
         assert not math.isclose(after[0]["y"][60], before[0]["y"][60])
 
-        # the verdict text follows too (same round trip, another source)
+        # the verdict text follows too (same round trip, another source: its message may come a
+        # moment after the curve's on a loaded machine)
+        wait("the kernel's observer updates the verdict",
+             "([name, text]) => window.Bokeh.documents.map(d => d.get_model_by_name(name)).filter(m => m)"
+             ".some(m => m.data.text[0] === text)", 10,
+             arg=[f"{FIGURE}/verdict", _expected_verdict(eps)[0]], polling=100)
         verdict = page.evaluate(_SOURCE_JS, f"{FIGURE}/verdict")
         assert verdict and verdict[0]["text"] == list(_expected_verdict(eps))
         # and the line of text above the plots, linked to that source in BokehJS
@@ -805,3 +810,143 @@ def test_live_3d_view_camera_drag_and_slider_in_jupyterlab():
         assert_painted(dc_fig, shown)
 
     _in_jupyterlab(TP_PAGE, scenario)
+
+
+# -- Chapter 7: a quadratic patch and its positivity decision, live ---------------------------
+
+POS_PAGE = "triangle-positivity.md"
+QUADRATIC_FIGURE = "C7.2-quadratic-decision"
+CONV_PAGE = "triangle-convexity.md"
+EXPLORER_FIGURE = "C8.T8.3-convexity-explorer"
+EXPLORER_OPTION = "2u₁u₂: a saddle"
+
+
+@pytest.mark.browser
+def test_live_chapter7_and_8_figures_in_jupyterlab():
+    """Chapter 7 live. C7.2: the ipywidgets slider of the edge coefficient a one step (LIVE_STEP)
+    right; the kernel recomputes: the net holds the new a, the surface is the quadratic form
+    xᵀKx, K = [[A, c, b], [c, B, a], [b, a, C]], at the surface's nodes (evaluated here, not by
+    the figure), and the readout is cagd's decision (patch_positivity) for the new coefficients.
+    Chapter 8 live, on a second JupyterLab page. C8.T8.3: the ipywidgets Dropdown of the explorer
+    set to another net; the kernel recomputes: the net, the surface and the readout are
+    compute()'s for the new option, the net is the option's, and the readout states cagd's verdict."""
+    from fractions import Fraction
+
+    from cagd import barycentric, patch_positivity
+    from cagd.plot.figures import triangle_positivity as tp
+    from cagd.plot.figures import triangular_patches
+
+    fid = QUADRATIC_FIGURE
+    fig = tp.quadratic_decision_figure()
+    a_slider = next(c for c in fig.controls if c.name == "a")
+    a0, a1 = a_slider.value, a_slider.value + tp.LIVE_STEP
+    start = tp.chang_net(**tp.WANG_LIU_EXAMPLE)
+    names = [f"{fid}/surface", f"{fid}/net", f"{fid}/readout"]
+
+    def scenario(page, wait, remaining):
+        wait(f"the widgets render and BokehJS holds {fid}",
+             "(names) => !!document.querySelector('.widget-slider') && !!window.Bokeh && !!window.Bokeh.documents"
+             " && names.every(n => window.Bokeh.documents.some(d => d.get_model_by_name(n) !== null))",
+             60, arg=names, polling=250)
+        _one_document(page, names)
+        before = {n: page.evaluate(_SOURCE_JS, n)[0] for n in names}
+        assert before[f"{fid}/net"]["z"] == list(start)
+        assert before[f"{fid}/readout"]["text"] == list(fig.compute(start)["readout"]["text"])
+
+        # the a slider one step right; the kernel's observer recomputes every source
+        # (ipywidgets writes the minus sign as U+2212: "−1.00", then "−0.95")
+        _step_right(page, wait, remaining, fid, a_slider.label, f"{a0:.2f}".replace("-", "\u2212"),
+                    "(el) => Math.abs(parseFloat(el.textContent.replace('\u2212', '-')) - %r) < 1e-9" % a1)
+        wait(f"the kernel's observer updates {fid}/surface",
+             "([name, z]) => Bokeh.documents.map(d => d.get_model_by_name(name)).filter(m => m)"
+             ".every(m => JSON.stringify(Array.from(m.data.z)) !== z)", 30,
+             arg=[f"{fid}/surface", json.dumps(before[f"{fid}/surface"]["z"])], polling=100)
+        page.wait_for_timeout(300)  # every source of the same update has arrived
+        after = {n: page.evaluate(_SOURCE_JS, n)[0] for n in names}
+
+        # the net: only a (b011, index 4) moved, to the slider's new value
+        net = np.array(after[f"{fid}/net"]["z"])
+        moved = [i for i, (p, q) in enumerate(zip(start, net)) if p != q]
+        assert moved == [tp.NET_INDEX["a"]], f"heights changed at {moved}"
+        assert net[tp.NET_INDEX["a"]] == pytest.approx(a1, abs=1e-9)
+        A, c, b, B, a, C = net
+        K = np.array([[A, c, b], [c, B, a], [b, a, C]])
+        # the surface: xᵀKx at its nodes, the nodes found back from its (x, y) on the triangle
+        surface = after[f"{fid}/surface"]
+        xy = np.column_stack([surface["x"], surface["y"]])
+        u = np.asarray(barycentric.coordinates(triangular_patches.DOMAIN, xy), dtype=float)
+        np.testing.assert_allclose(u.sum(axis=1), 1, rtol=0, atol=1e-12)
+        assert u.min() > -1e-12, "a surface node lies outside the triangle"
+        np.testing.assert_allclose(surface["z"], np.einsum("ki,ij,kj->k", u, K, u), rtol=0, atol=1e-12)
+        assert not np.allclose(surface["z"], before[f"{fid}/surface"]["z"]), "a did not change the surface"
+
+        # the readout: compute()'s text for the new net, which states cagd's decision
+        text = fig.compute(net)["readout"]["text"][0]
+        assert after[f"{fid}/readout"]["text"] == [text]
+        r = patch_positivity.quadratic_positivity([Fraction(float(x)) for x in net])
+        assert f"Chang's decision: {r.status.upper()}" in text
+        wait("the line of text shows the new decision",
+             "([name, text]) => Bokeh.documents.map(d => d.get_model_by_name(name)).some(m => m && m.text === text)",
+             10, arg=[f"{fid}/readout/readout", html.escape(text, quote=False)])
+        # the kernel's copy of the figure holds the same net
+        kernel = _kernel_state(page, fid)
+        assert kernel["sources"]["net"]["z"] == list(net)
+
+    _in_jupyterlab(POS_PAGE, scenario)
+
+    # -- Chapter 8: the convexity explorer's Dropdown ------------------------------------------
+    from cagd import convexity, triangular
+    from cagd.plot.figures import triangle_convexity as tc
+
+    fid8 = EXPLORER_FIGURE
+    explorer = tc.convexity_explorer_figure()
+    choice = explorer.controls[0]
+    option = EXPLORER_OPTION
+    assert option != choice.value and option in choice.options
+    names8 = [f"{fid8}/surface", f"{fid8}/net", f"{fid8}/readout"]
+
+    def scenario8(page, wait, remaining):
+        wait(f"the widgets render and BokehJS holds {fid8}",
+             "(names) => !!document.querySelector('.widget-dropdown') && !!window.Bokeh && !!window.Bokeh.documents"
+             " && names.every(n => window.Bokeh.documents.some(d => d.get_model_by_name(n) !== null))",
+             60, arg=names8, polling=250)
+        _one_document(page, names8)
+        first = explorer.compute(choice.value)
+        before = {n: page.evaluate(_SOURCE_JS, n)[0] for n in names8}
+        np.testing.assert_allclose(before[f"{fid8}/net"]["z"], first["net"]["z"], rtol=0, atol=0)
+        assert before[f"{fid8}/readout"]["text"] == list(first["readout"]["text"])
+
+        box = page.locator(".widget-vbox").filter(has=page.locator(".widget-html", has_text=fid8))
+        assert box.count() == 1, f"{box.count()} widget boxes carry the caption {fid8!r}"
+        select = box.locator(".widget-dropdown select")
+        assert select.count() == 1, f"{select.count()} dropdowns in {fid8}"
+        select.scroll_into_view_if_needed(timeout=remaining(10) * 1000)
+        assert select.input_value() == choice.value
+        select.select_option(label=option, timeout=remaining(10) * 1000)
+        wait(f"the kernel's observer updates {fid8}/net",
+             "([name, z]) => Bokeh.documents.map(d => d.get_model_by_name(name)).filter(m => m)"
+             ".every(m => JSON.stringify(Array.from(m.data.z)) !== z)", 30,
+             arg=[f"{fid8}/net", json.dumps(before[f"{fid8}/net"]["z"])], polling=100)
+        page.wait_for_timeout(300)  # every source of the same update has arrived
+        after = {n: page.evaluate(_SOURCE_JS, n)[0] for n in names8}
+
+        expected = explorer.compute(option)
+        net = tc.EXPLORER_NETS[option]
+        np.testing.assert_allclose(after[f"{fid8}/net"]["z"], [float(x) for x in net], rtol=0, atol=0)
+        for name in ("net", "surface"):
+            for column, values in expected[name].items():
+                np.testing.assert_allclose(after[f"{fid8}/{name}"][column], values, rtol=0, atol=1e-12,
+                                           err_msg=f"{name}.{column} after choosing {option!r}")
+        # the surface is cagd's patch of the chosen net at the sampled nodes
+        np.testing.assert_allclose(after[f"{fid8}/surface"]["z"],
+                                   triangular.evaluate(np.array(net, dtype=float), triangular.nodes(tc.SAMPLES)),
+                                   rtol=0, atol=1e-12)
+        text = expected["readout"]["text"][0]
+        assert after[f"{fid8}/readout"]["text"] == [text]
+        assert text != first["readout"]["text"][0]
+        assert f"the patch is {convexity.decide(net).status};" in text
+        wait("the line of text shows the new verdict",
+             "([name, text]) => Bokeh.documents.map(d => d.get_model_by_name(name)).some(m => m && m.text === text)",
+             10, arg=[f"{fid8}/readout/readout", html.escape(text, quote=False)])
+
+    _in_jupyterlab(CONV_PAGE, scenario8)
