@@ -8,6 +8,8 @@
 * The theme's ``fontawesome.js`` (1.5 MB, every Font Awesome icon as SVG, there "so that users
   can add custom icons") is replaced by a stub: the theme's CSS already draws the dozen icons
   it uses from the Font Awesome web font (a 0.16 MB file, loaded once).
+* Accessibility: a figure page also loads ``cagd-a11y.js`` (names the sliders for screen
+  readers), and the bibliography's entries get the ARIA role their list needs.
 """
 
 from __future__ import annotations
@@ -63,6 +65,15 @@ def _add_bokeh_to_figure_pages(app, pagename, templatename, context, doctree):
     if "cagd-figure" in context.get("body", ""):
         for _, target in _bokeh_files():
             app.add_js_file(target, priority=300)
+        app.add_js_file("cagd-a11y.js", priority=310)
+
+
+def _citation_roles(app, pagename, templatename, context, doctree):
+    """docutils marks each bibliography entry ``role="doc-biblioentry"`` inside a
+    ``role="list"``: the role is deprecated in ARIA 1.3 and is no list item, so screen readers
+    (and axe-core, as a critical error) see a list without items. Make them list items."""
+    if "body" in context and 'role="doc-biblioentry"' in context["body"]:
+        context["body"] = context["body"].replace('role="doc-biblioentry"', 'role="listitem"')
 
 
 def _drop_thebe(app, pagename, templatename, context, doctree):
@@ -81,6 +92,7 @@ def setup(app):
     _mathjax_dir()  # fail early with a clear message
     app.config.mathjax_path = "mathjax/tex-chtml.js"
     app.connect("html-page-context", _add_bokeh_to_figure_pages)
+    app.connect("html-page-context", _citation_roles)
     app.connect("html-page-context", _drop_thebe, priority=900)  # after sphinx-thebe's own handler
     app.connect("build-finished", _copy_assets)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

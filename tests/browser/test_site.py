@@ -71,9 +71,12 @@ def _figure_ids(page) -> list[str]:
     return page.eval_on_selector_all("figure.cagd-figure", "els => els.map(e => e.id.slice(4))")
 
 
-def _open(browser, url):
-    """Open ``url`` in a fresh context; return the page and the problems it reports."""
+def _open(browser, url, *, init_script: str | None = None):
+    """Open ``url`` in a fresh context; return the page and the problems it reports.
+    ``init_script`` runs before the page's own scripts (to choose the theme's mode, say)."""
     context = browser.new_context(viewport={"width": 1280, "height": 900})
+    if init_script:
+        context.add_init_script(init_script)
     page = context.new_page()
     problems = []
     base = re.match(r"https?://[^/]+", url).group(0)
