@@ -34,6 +34,7 @@ launch_buttons:
 sphinx:
   local_extensions:
     cagd_assets: book/_ext
+    cagd_checked: book/_ext
   extra_extensions:
     - sphinx_proof
   config:

@@ -334,3 +334,21 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
         finally:
             context.close()
     assert dragged >= 9  # the quartic's 5 and the Hermite cubic's 4 points
+
+
+CLAIM_DIV = re.compile(r'<div class="proof (theorem|lemma|corollary|proposition|example|algorithm|remark)'
+                       r' admonition" id="([^"]+)"')
+
+
+def test_every_labelled_claim_in_the_site_carries_its_checked_mark(site):
+    """book/_ext/cagd_checked.py: each theorem, example… of a page ends with the tests checking it."""
+    claims = 0
+    for page in TOC_PAGES:
+        text = (site / page).read_text(encoding="utf-8")
+        for m in CLAIM_DIV.finditer(text):
+            claims += 1
+            mark = re.search(rf'<details class="cagd-checked" data-label="{re.escape(m.group(2))}">'
+                             r'<summary>.*?Checked by (\d+) tests?</summary><ul>(.*?)</ul>', text[m.end():])
+            assert mark, f"{page}: {m.group(2)} has no checked mark"
+            assert int(mark.group(1)) == mark.group(2).count("<li>") >= 1
+    assert claims > 90
