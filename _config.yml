@@ -35,6 +35,7 @@ sphinx:
   local_extensions:
     cagd_assets: book/_ext
     cagd_checked: book/_ext
+    cagd_figures: book/_ext
   extra_extensions:
     - sphinx_proof
   config:

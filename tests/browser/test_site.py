@@ -352,3 +352,24 @@ def test_every_labelled_claim_in_the_site_carries_its_checked_mark(site):
             assert mark, f"{page}: {m.group(2)} has no checked mark"
             assert int(mark.group(1)) == mark.group(2).count("<li>") >= 1
     assert claims > 90
+
+
+def test_figures_are_numbered_per_chapter_and_prose_links_reach_them(site):
+    """book/_ext/cagd_figures.py: Figure c.1, c.2, … in page order, c the chapter's number."""
+    figures = 0
+    for page in TOC_PAGES:
+        text = (site / page).read_text(encoding="utf-8")
+        ids = re.findall(r'<figure class="cagd-figure" id="fig-([^"]+)"', text)
+        numbers = re.findall(r'<span class="cagd-figure-number" data-figure-id="([^"]+)">Figure ([\d.]+)</span>', text)
+        assert "cagd-figure-id" not in text, page
+        assert [i for i, _ in numbers] == ids, page
+        if ids:
+            chapter = re.search(r'<h1><span class="section-number">(\d+)\. </span>', text).group(1)
+            assert [n for _, n in numbers] == [f"{chapter}.{k}" for k in range(1, len(ids) + 1)], page
+        figures += len(ids)
+        for href, label in re.findall(r'<a class="cagd-figref reference internal" href="([^"]*)">Figure ([\d.]+)</a>', text):
+            target_page, fig_id = href.split("#fig-")
+            target = (site / Path(page).parent / target_page) if target_page else site / page
+            assert re.search(rf'data-figure-id="{re.escape(fig_id)}">Figure {re.escape(label)}<',
+                             target.read_text(encoding="utf-8")), (page, href)
+    assert figures > 50
