@@ -6,7 +6,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 SITE   := _build/html
 
-.PHONY: book test install chromium serve bench clean
+.PHONY: book test pdf install chromium serve bench clean
 
 $(VENV)/.installed: requirements.txt pyproject.toml
 	@echo "==> creating $(VENV) and installing the pinned packages (requirements.txt)"
@@ -34,6 +34,10 @@ book: install
 test: install chromium
 	@echo "==> running every test: cagd, figures, the book build, the site and JupyterLab in Chromium"
 	$(PY) -m pytest
+
+pdf: book chromium
+	@echo "==> printing the book to one PDF with the installed chromium (figures in their default state)"
+	$(PY) tools/print_book.py
 
 serve:
 	$(PY) -m http.server -d $(SITE) -b 127.0.0.1 8000
