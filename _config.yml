@@ -36,6 +36,7 @@ sphinx:
     cagd_assets: book/_ext
     cagd_checked: book/_ext
     cagd_figures: book/_ext
+    cagd_notebooks: book/_ext
   extra_extensions:
     - sphinx_proof
   config:

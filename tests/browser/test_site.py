@@ -373,3 +373,33 @@ def test_figures_are_numbered_per_chapter_and_prose_links_reach_them(site):
             assert re.search(rf'data-figure-id="{re.escape(fig_id)}">Figure {re.escape(label)}<',
                              target.read_text(encoding="utf-8")), (page, href)
     assert figures > 50
+
+
+def test_every_chapter_with_code_offers_its_notebook_and_says_how_to_run_it(site):
+    """book/_ext/cagd_notebooks.py: a note under the title links to the .ipynb and the .md."""
+    import nbformat
+
+    chapters = 0
+    for page in TOC_PAGES:
+        source = ROOT / page.replace(".html", ".md")
+        code = re.findall(r"^```\{code-cell\} ipython3\n(.*?)^```", source.read_text(encoding="utf-8"), re.S | re.M)
+        text = (site / page).read_text(encoding="utf-8")
+        if not code:
+            assert "cagd-live-note" not in text, page
+            continue
+        chapters += 1
+        note = re.search(r'<aside class="cagd-live-note".*?</aside>', text, re.S).group(0)
+        assert "jupyter lab" in note and "make install" in note
+        links = re.findall(r'href="([^"]+)" download', note)
+        assert [Path(link).suffix for link in links] == [".ipynb", ".md"]
+        ipynb, md = (site / Path(page).parent / link for link in links)
+        assert md.read_text(encoding="utf-8") == source.read_text(encoding="utf-8")
+        notebook = nbformat.read(ipynb, as_version=4)
+        nbformat.validate(notebook)
+        cells = [c for c in notebook.cells if c.cell_type == "code"]
+        # the same code, cell by cell (metadata lines such as ":tags:" are not code)
+        strip = lambda s: "\n".join(l for l in s.splitlines() if not l.startswith(":")).strip()  # noqa: E731
+        assert [c.source.strip() for c in cells] == [strip(c) for c in code]
+        assert all(not c.outputs for c in cells)
+        assert "setup()" in cells[0].source
+    assert chapters >= 7
