@@ -115,7 +115,7 @@ def test_C7_2_readout_table_is_compute_and_cagds_verdict():
             assert positive  # C7.T7.1: sufficient
         # (9) by hand
         det = A * B * C + 2 * a * b * c - A * a * a - B * b * b - C * c * c
-        assert f"(9) det K ≥ 0 {'✓' if det >= 0 else '✗'}" in text
+        assert f"(12) det K ≥ 0 {'✓' if det >= 0 else '✗'}" in text
 
 
 def test_C7_T7_2_readout_table_is_compute_and_hadeler_agrees_with_decide():

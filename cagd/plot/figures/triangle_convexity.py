@@ -6,10 +6,10 @@ Every number, verdict and net comes from :mod:`cagd.convexity`; the browser only
   C8.3 of fig. 8.5, two saddles, a concave one); the 3-D view shows the patch and its B-net, the
   flat net beside it marks the pairs of small triangles whose inequality (15) fails, and the
   readout gives D1, D2, D3 of (9), the three quantities of (11), cagd's verdict, and whether the
-  net is convex (15) and weakly convex (19);
+  net is convex (15) and weakly convex (18);
 * C8.T8.8: Farin's C^r join of Chang's cubic (C5.T5.1) over T1 T2 T3 with a cubic over
   T* T2 T3 (figs. 8.6 - 8.11): two menus choose T* (among them Chang's T* = (-2, 3/2, 3/2))
-  and the order r; the rows 0..r of the neighbour's net, forced by (37), are drawn in
+  and the order r; the rows 0..r of the neighbour's net, forced by (34), are drawn in
   vermilion, the free rows come from the extension plus a bump, and the readout gives the
   order of continuity that cagd measures;
 * C8.6: the split of a convex cubic net (u1^2 + u2^2 + u3^2 elevated to degree 3) at a point
@@ -100,7 +100,7 @@ EXPLORER_BOUNDS = ((0, 1), (0, 0.87), (-1.2, 2.2))
 
 
 def explorer_readout(net) -> str:
-    """D1, D2, D3, the conditions (11), the verdict, the net's convexity (15) and weak convexity (19)."""
+    """D1, D2, D3, the conditions (11), the verdict, the net's convexity (15) and weak convexity (18)."""
     d = convexity.d_nets(net)[0]
     c = convexity.conditions(d)
     verdict = convexity.decide(net).status
@@ -176,7 +176,7 @@ def join_bump(n: int) -> np.ndarray:
 
 
 def join_net(u_star, r: int) -> np.ndarray:
-    """The neighbour's net over T* T2 T3: rows 0..r forced by (37), the others the extension plus the bump."""
+    """The neighbour's net over T* T2 T3: rows 0..r forced by (34), the others the extension plus the bump."""
     ext = convexity.extension(JOIN_CUBIC, u_star)
     return convexity.join(JOIN_CUBIC, u_star, r, ext + join_bump(triangular.degree(JOIN_CUBIC)))
 
@@ -198,7 +198,7 @@ def join_readout(u_star, r: int, c) -> str:
     forced = "; ".join(f"row {i}: " + ", ".join(fmt(x) for x in rows[i]) for i in range(r + 1))
     free = "; ".join(f"row {i}: " + ", ".join(fmt(x) for x in rows[i]) for i in range(r + 1, len(rows)))
     star = ", ".join(fmt(x) for x in u_star)
-    text = f"T* = ({star}); forced by (37): {forced}"
+    text = f"T* = ({star}); forced by (34): {forced}"
     if free:
         text += f"; free: {free}"
     return text + f";  cagd measures the join: C{order}" + (" (the same cubic)" if order == len(rows) - 1 else "")
@@ -241,7 +241,7 @@ def join_figure(star: str = "T* = (−2, 3/2, 3/2) (Chang's example)", r: str = 
                  caption="Joining two cubic patches across the edge T₂T₃ (Farin's theorem C8.T8.8). Chang's cubic "
                          "(sky blue) lives over T₁T₂T₃; a second cubic (yellow) over T*T₂T₃, with T* beyond the "
                          "edge (the domain is drawn grey underneath). For a join of order r, the rows 0, …, r of "
-                         "the second net (counted from the edge; vermilion) are forced by (37): they are de "
+                         "the second net (counted from the edge; vermilion) are forced by (34): they are de "
                          "Casteljau's values of the first net at T*. The other rows are free; here they are "
                          "those of the natural extension plus a bump, so the join is exactly C^r, as cagd "
                          "measures in the line above. Choose T* and r from the menus; C3 gives the same cubic "
@@ -417,7 +417,7 @@ def net_lines_figure(net: str = "−u₁² + 2u₂² + 2u₃² (C8.3): weakly co
                          "the view, each "
                          "line's coefficients are drawn as a Bernstein control polygon over [0, 1], in the same "
                          "colour, with its polynomial. A net line is convex when its polygon has no downward "
-                         "kink, inequality (24); by Theorem 8.6 the patch is then convex along every line "
+                         "kink, inequality (22); by Theorem 8.6 the patch is then convex along every line "
                          "u_d = const. The weakly convex net of C8.3 has convex lines in all three directions "
                          "although its net is not convex; the saddle and Chang's cubic have a direction whose "
                          "lines are not. The line "

@@ -1,8 +1,8 @@
 """Figures of Chapter 7, positivity of triangular patches and copositive matrices (Chang Ch. 7).
 
 * C7.2: a quadratic patch whose six coefficients A, B, C (corners) and a, b, c (edge midpoints)
-  six sliders set, in the 3-D view, with every condition of Chang's decision (10), the corner
-  condition, (9) and the three inequalities of Wang & Liu (C7.T7.1) shown true or false. The
+  six sliders set, in the 3-D view, with every condition of Chang's decision (6), the corner
+  condition, (12) and the three inequalities of Wang & Liu (C7.T7.1) shown true or false. The
   surface is linear in the coefficients: the sliders set the net's heights (ColumnSliders) and
   the page multiplies cagd's matrices; the conditions are not linear: cagd decides them for every
   combination of the sliders' stops and the page selects the line (a readout table);
@@ -71,13 +71,13 @@ def _decision_text(values: tuple) -> str:
     net = list(values)  # A, c, b, B, a, C: the storage order b200, b110, b101, b020, b011, b002
     r = patch_positivity.quadratic_positivity(net)
     w = patch_positivity.wang_liu(net)
-    lines = ["(10) boundary: " + ",  ".join(f"{_pretty(c.name)} {_mark(c.holds)}" for c in r.boundary)]
+    lines = ["(6) boundary: " + ",  ".join(f"{_pretty(c.name)} {_mark(c.holds)}" for c in r.boundary)]
     if len(r.negative) <= 1:
-        lines.append(f"negative among a, b, c: {', '.join(r.negative) or 'none'} (at most one: (10) suffices)")
+        lines.append(f"negative among a, b, c: {', '.join(r.negative) or 'none'} (at most one: (6) suffices)")
     else:
         lines.append(f"negative among a, b, c: {', '.join(r.negative)}; corner {_pretty(r.vertex)}: "
                      f"{_pretty(r.corner.name)} {_mark(r.corner.holds)}")
-    lines.append(f"(9) det K ≥ 0 {_mark(r.determinant.holds)}")
+    lines.append(f"(12) det K ≥ 0 {_mark(r.determinant.holds)}")
     lines.append("Wang–Liu (Thm 7.1): " + ",  ".join(f"W{str(k + 1).translate(_SUB)} ≥ 0 {_mark(v >= 0)}"
                                                    for k, v in enumerate(w.values))
                  + ("  → positive (sufficient)" if w.holds else "  → no conclusion"))
@@ -165,8 +165,8 @@ def quadratic_decision_figure():
                 "the midpoints of the edges (Chang's fig. 7.1), its net in black and its boundary curves in "
                 "blue; the grey triangle is the domain at height 0, dashed where the patch hides it. The "
                 "text lists every step of Chang's decision, each condition true (✓) or false (✗): the "
-                "boundary conditions (10), then which of a, b, c are negative, the corner condition, the "
-                "determinant (9), and the sufficient condition of Wang and Liu (W₁ = A plus the negative "
+                "boundary conditions (6), then which of a, b, c are negative, the corner condition, the "
+                "determinant (12), and the sufficient condition of Wang and Liu (W₁ = A plus the negative "
                 "ones among b, c, and so on), as cagd decides them exactly. It starts at A = B = C = 2, "
                 "a = b = c = −1 (fig. 7.2), where Wang and Liu hold with equality and the patch touches 0 "
                 "at the centroid. Move the sliders; drag in the view to turn it.",
@@ -278,9 +278,9 @@ def reduction_text(choice: str) -> tuple[str, copositive.ReductionStep]:
                   f" → A is {'copositive' if h.copositive else 'not copositive'}"]
     elif k == 2:
         names = ", ".join(f"a₀{i}".translate(_SUB) for i in step.negative)
-        lines = [f"φ = {phi}  (22):  {len(step.negative)} negative coefficient ({names}): case {step.case}°",
+        lines = [f"φ = {phi}  (19):  {len(step.negative)} negative coefficient ({names}): case {step.case}°",
                  "φ < 0 on the triangle " + "".join(_label(x) for x in step.labels[0])
-                 + " (yellow); on the rest of the face (21) holds by itself."]
+                 + " (yellow); on the rest of the face (20) holds by itself."]
     else:
         lines = []
         if k >= 4:

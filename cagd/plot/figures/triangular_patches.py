@@ -510,7 +510,7 @@ def elevation_figure(degree: int = 10):
 
     fig = Figure("C5.T5.3-elevation", compute, [Slider("degree", "degree of the elevated net", n, MAX_DEGREE, 1, degree)],
                  caption="Degree elevation: the quartic patch and its B-net (black), and the same patch's B-net "
-                         "written with a higher degree (vermilion), by formula (23) applied again and again. Each "
+                         "written with a higher degree (vermilion), by formula (19) applied again and again. Each "
                          "new coefficient is a convex combination of old ones, and as the degree grows the "
                          "elevated nets converge to the patch (Farin's theorem), slowly: the gap shrinks like "
                          "1/degree. Move the slider up to degree 30 and turn the view.",
