@@ -336,6 +336,46 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
     assert dragged >= 9  # the quartic's 5 and the Hermite cubic's 4 points
 
 
+def test_every_draggable_point_also_moves_from_the_keyboard(browser, server, site):
+    """cagd-a11y.js: under each plot with draggable points, a panel chooses a point and moves it
+    with buttons pressed from the keyboard; the figure then shows what cagd computes."""
+    moved = 0
+    for page_path, ids in _figure_pages(site):
+        context, page, problems, _ = _open(browser, f"{server}/{page_path}")
+        try:
+            for fid in ids:
+                fig = REGISTRY[fid]()
+                panels = page.locator(f'figure[id="fig-{fid}"] .cagd-keys')
+                if fig.drag is None or not fig.drag.tool:
+                    assert panels.count() == 0, fid
+                    continue
+                panels.first.wait_for(timeout=10000)
+                for p in range(panels.count()):
+                    panel = panels.nth(p)
+                    source = panel.get_attribute("data-source").removeprefix(fid + "/")
+                    options = panel.locator("option").count()
+                    for index in sorted({0, options - 1}):
+                        before = page.evaluate("p => cagdRead(p)", fid)
+                        panel.locator("select").select_option(str(index))
+                        for direction in ("up", "right"):
+                            panel.locator(f'button[data-direction="{direction}"]').press("Enter")
+                            after = page.evaluate("p => cagdRead(p)", fid)
+                            if after["sources"][source] != before["sources"][source]:
+                                break
+                        where = f"{page_path} {fid}: point {index} of {source} from the keyboard"
+                        was, now = before["sources"][source], after["sources"][source]
+                        assert (now["x"][index], now["y"][index]) != (was["x"][index], was["y"][index]), where
+                        for column in fig.drag.pinned:
+                            assert (after["sources"][fig.drag.points][column]
+                                    == before["sources"][fig.drag.points][column]), where
+                        assert_same_sources(after["sources"], _expected(fig, after), where, rtol=1e-9, atol=1e-12)
+                        moved += 1
+            assert not problems, "\n".join(problems)
+        finally:
+            context.close()
+    assert moved >= 9
+
+
 CLAIM_DIV = re.compile(r'<div class="proof (theorem|lemma|corollary|proposition|example|algorithm|remark)'
                        r' admonition" id="([^"]+)"')
 
