@@ -137,3 +137,26 @@ def test_S2_3_degree_figures_shade_every_triangle_of_the_points(n):
     for m, ijk in enumerate(triangles):
         np.testing.assert_array_equal(np.column_stack([data[f"hull {m}"]["x"], data[f"hull {m}"]["y"]]),
                                       moved[list(ijk)])
+
+
+@pytest.mark.parametrize("t", [0.0, 0.26, 0.4, 0.74, 1.0])
+def test_S2_4_two_cubics_figure_is_de_casteljau_level_three(t):
+    # S2.4 (Štampar fig. 6, Theorem 2.11): the points Q(t), R(t) of the two sub-cubics are the
+    # last-but-one level of de Casteljau's algorithm on the quartic, P(t) divides their segment
+    # in the ratio t : (1 - t), and the segment is tangent to the quartic; also for moved points
+    fig = bezier_curves.two_cubics_figure()
+    rng = np.random.default_rng(24)
+    for points in (bezier_curves.LOW_DEGREE_POINTS[4], rng.normal(size=(5, 2))):
+        data = fig.compute(t=t, points=points)
+        levels = curves.de_casteljau(points, t)
+        q, r = levels[3][0], levels[3][1]
+        np.testing.assert_allclose([data["Q"]["x"][0], data["Q"]["y"][0]], q, atol=1e-14)
+        np.testing.assert_allclose([data["R"]["x"][0], data["R"]["y"][0]], r, atol=1e-14)
+        np.testing.assert_allclose([data["P"]["x"][0], data["P"]["y"][0]], levels[4][0], atol=1e-14)
+        np.testing.assert_allclose(np.column_stack([data["QR"]["x"], data["QR"]["y"]]), [q, r], atol=1e-14)
+        tangent = curves.evaluate(curves.derivative(points, 1), t)
+        np.testing.assert_allclose(4 * (r - q), tangent, atol=1e-13)
+        np.testing.assert_allclose(np.column_stack([data["Q curve"]["x"], data["Q curve"]["y"]]),
+                                   curves.evaluate(points[:4], bezier_curves.T), atol=1e-14)
+        np.testing.assert_allclose(np.column_stack([data["R curve"]["x"], data["R curve"]["y"]]),
+                                   curves.evaluate(points[1:], bezier_curves.T), atol=1e-14)

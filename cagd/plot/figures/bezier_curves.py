@@ -549,3 +549,61 @@ def curve_convexity_figure(h: float = 1.2):
     k.scatter("x", "y", source=fig.source("inflection t"), size=10, color=style.WARNING)
     fig.layout = fig.with_readout("verdict", style.side_by_side(p, k))
     return fig
+
+
+# -- S2.4: the recursion, a quartic from its two sub-cubics (Štampar fig. 6) ---------------------
+
+def _two_cubics(points, t):
+    """Q(t), R(t) (the cubics of b_0..b_3 and b_1..b_4) and P(t) = (1 - t) Q(t) + t R(t)."""
+    points = np.asarray(points, dtype=float)
+    q, r = curves.evaluate(points[:-1], t), curves.evaluate(points[1:], t)
+    return q, r, (1 - t) * q + t * r
+
+
+@register("S2.4-two-cubics")
+def two_cubics_figure(t: float = 0.4):
+    """S2.4 (Štampar fig. 6), Theorem 2.11: a point of the quartic from its two sub-cubics."""
+    start = LOW_DEGREE_POINTS[4]
+    n = len(start) - 1
+
+    def compute(t, points=start):
+        q, r, p = _two_cubics(points, t)
+        return {"points": parts.xy(points), "curve": parts.curve(points),
+                "Q curve": parts.curve(points[:-1]), "R curve": parts.curve(points[1:]),
+                "QR": parts.xy(np.vstack([q, r])), "Q": parts.xy(q[None, :]), "R": parts.xy(r[None, :]),
+                "P": parts.xy(p[None, :])}
+
+    fig = Figure("S2.4-two-cubics", compute, [Slider("t", "t", 0, 1, 0.02, t)],
+                 caption="The recursion of Theorem 2.11 for a quartic: Q is the cubic of b₀, …, b₃ "
+                         "(green, dashed) and R the cubic of b₁, …, b₄ (orange, dashed). The point "
+                         "P(t) of the quartic (blue) divides the segment from Q(t) to R(t) in the ratio "
+                         "t : (1 − t), and that segment is tangent to the quartic at P(t). Move t, drag "
+                         "the control points.",
+                 alt="A quartic Bézier curve with five draggable control points, and the two cubic "
+                     "curves of its first four and its last four control points, dashed. A segment "
+                     "joins the points Q(t) and R(t) of the two cubics and touches the quartic at "
+                     "its point P(t); a slider moves t.")
+    p = _plot("P(t) = (1 − t) Q(t) + t R(t)")
+    green, orange = style.PALETTE["green"], style.PALETTE["orange"]
+    p.line("x", "y", source=fig.source("Q curve"), color=green, line_width=2, line_dash="dashed",
+           legend_label="Q: cubic of b₀…b₃")
+    p.line("x", "y", source=fig.source("R curve"), color=orange, line_width=2, line_dash="dashed",
+           legend_label="R: cubic of b₁…b₄")
+    p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH,
+           legend_label="quartic P")
+    handles = _control_points(p, fig)
+    p.line("x", "y", source=fig.source("QR"), color=style.PALETTE["vermillion"], line_width=2,
+           legend_label="Q(t) to R(t)")
+    p.scatter("x", "y", source=fig.source("Q"), color=green, size=10, legend_label="Q(t)")
+    p.scatter("x", "y", source=fig.source("R"), color=orange, size=10, legend_label="R(t)")
+    p.scatter("x", "y", source=fig.source("P"), color=style.PALETTE["vermillion"], size=12, legend_label="P(t)")
+    style.legend_below(p, ncols=3)
+    maps = parts.xy_maps("curve", bernstein.basis_matrix(n, T))
+    maps += parts.xy_maps("Q curve", parts.matrix_of(lambda e: curves.evaluate(e[:-1], T), n))
+    maps += parts.xy_maps("R curve", parts.matrix_of(lambda e: curves.evaluate(e[1:], T), n))
+    maps += parts.xy_maps("QR", lambda t: parts.matrix_of(lambda e: np.vstack(_two_cubics(e, t)[:2]), n))
+    for k, name in enumerate(("Q", "R", "P")):
+        maps += parts.xy_maps(name, lambda t, k=k: parts.matrix_of(lambda e: _two_cubics(e, t)[k][None, :], n))
+    fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
+    fig.layout = p
+    return fig
