@@ -67,12 +67,34 @@ def new_plot(title: str = "", *, x_range=(-0.05, 1.05), y_range=None, height: in
     return p
 
 
+# On a phone (390 px) a plot is about 340 px wide: a legend below it must stay narrower, or
+# BokehJS centres it and cuts its first items off at the left edge.
+PHONE_LEGEND_WIDTH = 300
+LEGEND_CHAR, LEGEND_ITEM, LEGEND_PADDING = 6.8, 30, 20  # px at 12 px: per character, glyph + gaps
+
+
+def _label_text(item) -> str:
+    label = item.label
+    return str(label.get("value", "") if isinstance(label, dict) else getattr(label, "value", label) or "")
+
+
+def legend_columns(labels: list[str], ncols: int) -> int:
+    """The most columns, up to ``ncols``, for which a legend of these labels fits a phone."""
+    widths = [LEGEND_ITEM + LEGEND_CHAR * len(text) for text in labels]
+    for n in range(max(1, ncols), 1, -1):
+        columns = [max(widths[c::n]) for c in range(min(n, len(widths)))]
+        if sum(columns) + LEGEND_PADDING <= PHONE_LEGEND_WIDTH:
+            return n
+    return 1
+
+
 def legend_below(p, ncols: int = 3):
-    """Move the legend under the plot area, where it cannot cover a point to be dragged."""
+    """Move the legend under the plot area, where it cannot cover a point to be dragged; as
+    many columns as fit on a phone, at most ``ncols``."""
     legend = p.legend[0]
     p.center = [r for r in p.center if r is not legend]
     legend.orientation = "horizontal"
-    legend.ncols = ncols
+    legend.ncols = legend_columns([_label_text(item) for item in legend.items], ncols)
     legend.label_text_font_size = "12px"
     p.add_layout(legend, "below")
 

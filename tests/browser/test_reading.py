@@ -24,3 +24,50 @@ def test_no_code_cell_or_output_is_wider_than_the_column_at_laptop_width(browser
         finally:
             context.close()
     assert not wide, "wider than the column:\n" + "\n".join(wide)
+
+
+PHONE_PROBE = """() => {
+  const figureOf = (el) => { while (el) { const f = el.closest('figure.cagd-figure'); if (f) return f;
+                                          el = el.getRootNode().host || null; } return null; };
+  const problems = [];
+  const stack = [...Bokeh.index.roots];
+  while (stack.length) {
+    const v = stack.pop();
+    if (v.child_views) stack.push(...v.child_views);
+    const figure = v.el && figureOf(v.el);
+    if (!figure) continue;
+    const box = figure.getBoundingClientRect(), r = v.el.getBoundingClientRect();
+    const what = `${figure.id} ${v.model.type} ${v.model.title && v.model.title.text || v.model.title || ''}`;
+    if (r.width > 0 && (r.left < box.left - 1 || r.right > box.right + 1))
+      problems.push(`${what}: ${Math.round(r.left)}..${Math.round(r.right)} outside the figure ${Math.round(box.left)}..${Math.round(box.right)}`);
+    if (v.renderer_views) for (const rv of v.renderer_views.values()) {
+      if (rv.model.type !== 'Legend' || !rv.bbox) continue;
+      if (rv.bbox.left < -0.5 || rv.bbox.right > v.bbox.width + 0.5)
+        problems.push(`${what}: legend ${Math.round(rv.bbox.left)}..${Math.round(rv.bbox.right)} cut by the plot 0..${Math.round(v.bbox.width)}`);
+    }
+  }
+  if (document.documentElement.scrollWidth > innerWidth + 1)
+    problems.push(`the page scrolls sideways: ${document.documentElement.scrollWidth} px in ${innerWidth}`);
+  return problems;
+}"""
+
+
+def test_every_figure_fits_a_phone(browser, server):
+    """Issue 12: at 390 px every figure's plots, legends, controls and readouts stay inside the
+    figure (no legend cut at the plot's edge), and no page scrolls sideways."""
+    found = []
+    for page_path in TOC_PAGES:
+        context = browser.new_context(viewport={"width": 390, "height": 844}, device_scale_factor=2)
+        try:
+            page = context.new_page()
+            page.goto(f"{server}/{page_path}", wait_until="load")
+            figures = page.locator("figure.cagd-figure").count()
+            if figures:
+                page.wait_for_function("n => window.Bokeh && Bokeh.documents.length >= n", arg=figures,
+                                       timeout=30000)
+                page.wait_for_timeout(1500)  # the layout after the first render
+            found += [f"{page_path}: {p}" for p in page.evaluate(PHONE_PROBE if figures else
+                      "() => document.documentElement.scrollWidth > innerWidth + 1 ? ['scrolls sideways'] : []")]
+        finally:
+            context.close()
+    assert not found, "at phone width:\n" + "\n".join(found)
