@@ -10,9 +10,10 @@ def test_a_legend_below_gets_as_many_columns_as_fit_a_phone():
     long = ["control polygon of Q(t)", "control polygon of R(t)", "the point P(t) itself"]
     assert style.legend_columns(long, 3) == 1
     # two short and one long: the widest column decides
-    mixed = ["P", "levels of the scheme", "b"]
+    mixed = ["P", "levels of the de Casteljau scheme", "b", "hull"]
     n = style.legend_columns(mixed, 3)
     widths = [style.LEGEND_ITEM + style.LEGEND_CHAR * len(t) for t in mixed]
     assert sum(max(widths[c::n]) for c in range(n)) + style.LEGEND_PADDING <= style.PHONE_LEGEND_WIDTH
-    assert n == 1 or sum(max(widths[c::n + 1]) for c in range(n + 1)) + style.LEGEND_PADDING > style.PHONE_LEGEND_WIDTH
+    assert n < 3  # all four in three columns would be too wide
+    assert sum(max(widths[c::n + 1]) for c in range(n + 1)) + style.LEGEND_PADDING > style.PHONE_LEGEND_WIDTH
     assert style.legend_columns(short, 1) == 1
