@@ -57,3 +57,39 @@ def test_kelisky_rivlin_figure_limit_is_the_chord():  # C2.T2.7
     chord = f(0) + (f(1) - f(0)) * bernstein_figures.T
     np.testing.assert_allclose(data["limit"]["y"], chord, atol=1e-14)
     np.testing.assert_allclose(data["iterate"]["y"], operator.bernstein_polynomial(f, 6, bernstein_figures.T), atol=1e-14)
+
+
+def _quartic_by_the_formula(a, x):
+    """sum a_i C(n, i) x^i (1 - x)^(n - i), written out (not cagd's evaluation)."""
+    from math import comb
+    n = len(a) - 1
+    x = np.asarray(x, dtype=float)
+    return sum(a[i] * comb(n, i) * x**i * (1 - x) ** (n - i) for i in range(n + 1))
+
+
+def test_C2_3_chord_figure_shows_chords_above_the_convex_graph():
+    # C2.3 (Chang fig. 2.2), definition (6): every chord of the convex quartic lies on or above
+    # its graph; the chord's ends are on the graph and the shaded gap is chord - graph >= 0
+    fig = bernstein_figures.chord_figure()
+    a = bernstein_figures.CHORD_QUARTIC
+    assert np.all(np.diff(a, 2) >= 0)  # a convex control polygon, so a convex quartic
+    fine = np.linspace(0, 1, 2001)
+    assert np.all(np.diff(_quartic_by_the_formula(a, fine), 2) >= -1e-15)  # convex, sampled
+    x1s, x2s = fig.controls[0].grid, fig.controls[1].grid
+    assert len(x1s) == len(x2s) == 21
+    for x1 in x1s:
+        for x2 in x2s:
+            data = fig.compute(x1=x1, x2=x2)
+            np.testing.assert_allclose(data["ends"]["x"], [x1, x2])
+            np.testing.assert_allclose(data["ends"]["y"], _quartic_by_the_formula(a, [x1, x2]), atol=1e-14)
+            x, chord, graph = data["gap"]["x"], data["gap"]["chord"], data["gap"]["graph"]
+            lam = np.linspace(0, 1, len(x))
+            np.testing.assert_allclose(x, (1 - lam) * x1 + lam * x2, atol=1e-15)
+            np.testing.assert_allclose(graph, _quartic_by_the_formula(a, x), atol=1e-14)
+            np.testing.assert_allclose(chord, (1 - lam) * data["ends"]["y"][0] + lam * data["ends"]["y"][1],
+                                       atol=1e-15)
+            assert np.all(chord - graph >= -1e-14)
+            # a chord between distinct points of a strictly convex graph is strictly above inside
+            if abs(x2 - x1) > 0.01:
+                assert np.all((chord - graph)[1:-1] > 0)
+            assert "chord − graph ≥ 0.0000" in data["label"]["text"][0]

@@ -479,3 +479,49 @@ def kelisky_rivlin_figure(k: int = 1):
     p.legend.location = "bottom_right"
     fig.layout = fig.with_readout("label", p)
     return fig
+
+
+# -- C2.3: a convex function lies below its chords (Chang fig. 2.2) --------------------------
+
+#: A convex quartic: its control polygon is convex (Δ²a = 0.6, 0.4, 0.3 ≥ 0), so is the quartic.
+CHORD_QUARTIC = np.array([0.8, 0.1, 0.0, 0.3, 0.9])
+_CHORD_SAMPLES = np.linspace(0.0, 1.0, 31)  # the shaded gap between x₁ and x₂
+
+
+@register("C2.3-chord")
+def chord_figure(x1: float = 0.15, x2: float = 0.8):
+    """C2.3 (Chang fig. 2.2), definition (6): the chord between two points of a convex graph lies above it."""
+    a = CHORD_QUARTIC
+
+    def compute(x1, x2):
+        ends = np.array([x1, x2])
+        f_ends = bernstein.evaluate(a, ends)
+        x = x1 + (x2 - x1) * _CHORD_SAMPLES  # the points (1 − λ)x₁ + λx₂
+        chord = (1 - _CHORD_SAMPLES) * f_ends[0] + _CHORD_SAMPLES * f_ends[1]
+        graph = bernstein.evaluate(a, x)
+        gap = chord - graph
+        text = (f"x₁ = {x1:.2f}, x₂ = {x2:.2f}: between them, chord − graph ≥ {round(gap.min(), 12) + 0.0:.4f}, "
+                f"at most {gap.max() + 0.0:.4f}")
+        return {"ends": {"x": ends, "y": f_ends}, "gap": {"x": x, "graph": graph, "chord": chord},
+                "label": parts.text(text)}
+
+    controls = [Slider("x1", "x₁", 0, 1, 0.05, x1), Slider("x2", "x₂", 0, 1, 0.05, x2)]
+    fig = Figure("C2.3-chord", compute, controls,
+                 caption="A convex function lies below its chords: for any two points x₁, x₂ the "
+                         "segment (red) from (x₁, f(x₁)) to (x₂, f(x₂)) is on or above the graph "
+                         "(blue) between them, which is inequality (6); the shaded gap never closes "
+                         "below zero. Here f is the quartic with the convex control polygon "
+                         "(0.8, 0.1, 0, 0.3, 0.9). Move x₁ and x₂.",
+                 alt="The graph of a convex quartic on [0, 1] and a chord between two of its points, "
+                     "which lies above the graph; the region between the chord and the graph is "
+                     "shaded. Two sliders move the ends x1 and x2 of the chord.")
+    p = style.new_plot("a chord of a convex graph", y_range=(-0.1, 1.0), x_label="x", y_label="y")
+    p.varea(x="x", y1="graph", y2="chord", source=fig.source("gap"), fill_color=style.PALETTE["sky"],
+            fill_alpha=0.35, legend_label="gap: chord − graph ≥ 0")
+    g = parts.graph(a)
+    p.line(g["x"], g["y"], color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="f (convex)")
+    p.line("x", "chord", source=fig.source("gap"), color=style.SECOND, line_width=2, legend_label="chord")
+    p.scatter("x", "y", source=fig.source("ends"), color=style.SECOND, size=10)
+    style.legend_below(p)
+    fig.layout = fig.with_readout("label", p)
+    return fig
