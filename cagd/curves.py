@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 from fractions import Fraction
+from typing import NamedTuple
 
 import numpy as np
 
@@ -484,6 +485,75 @@ def hulls_may_intersect(p, q) -> bool:
         if np.any((sp.max(axis=0) + margin < sq.min(axis=0)) | (sq.max(axis=0) + margin < sp.min(axis=0))):
             return False
     return True
+
+
+# ---------------------------------------------------------------------------------------------
+# Intersecting two curves by shrinking hulls (C3.T3.2 remark 5)
+# ---------------------------------------------------------------------------------------------
+
+#: :func:`hull_intersection_pairs` keeps at most this many pairs of pieces at any depth.
+MAX_HULL_PAIRS = 20_000
+
+
+class HullPairs(NamedTuple):
+    """The pairs of pieces that survive at one depth of :func:`hull_intersection_pairs`.
+
+    Pair k is the piece ``p[k]`` of the first curve, on the parameter interval ``s[k]``, and
+    the piece ``q[k]`` of the second, on ``t[k]``; their convex hulls may intersect.
+    """
+
+    p: np.ndarray  # (m, n + 1, 2)
+    q: np.ndarray  # (m, n' + 1, 2)
+    s: np.ndarray  # (m, 2): [start, end] of each piece of the first curve
+    t: np.ndarray  # (m, 2)
+
+
+def hull_intersection_pairs(p, q, depth: int) -> list[HullPairs]:
+    """Locate the intersections of two planar curves by halving them and comparing hulls.
+
+    Level 0 is the pair of whole curves if their hulls may intersect (:func:`hulls_may_intersect`),
+    else nothing. Level k + 1 halves both pieces of every surviving pair of level k at the
+    parameter 1/2 (:func:`subdivide`) and keeps those of the four new pairs whose hulls may
+    intersect. By the convex hull property every intersection point P(s) = Q(t) lies in both
+    hulls of a surviving pair with s and t in its intervals, at every level; the pieces have
+    length ``2**-k`` in the parameter, so the surviving pairs close in on the intersections
+    (Chang C3.T3.2, remark 5). Returns the levels 0, ..., ``depth``. Curves that overlap along
+    an arc keep ever more pairs (they double with each halving): more than
+    :data:`MAX_HULL_PAIRS` at a level raises ``ValueError``.
+
+    >>> levels = hull_intersection_pairs([[0, 0], [1, 2], [2, 0]], [[0, 0.5], [2, 0.5]], 6)
+    >>> [len(level.s) for level in levels]
+    [1, 2, 2, 2, 2, 2, 2]
+    >>> levels[6].s.mean(axis=1).round(2).tolist()   # the parabola meets y = 1/2 at s = 1/2 ± √2/4
+    [0.15, 0.85]
+    """
+    p = _points(p, "p", dimension=2, purpose="for intersecting by hulls").astype(float)
+    q = _points(q, "q", dimension=2, purpose="for intersecting by hulls").astype(float)
+    depth = _validate.nonnegative_int(depth, "depth")
+    if depth > MAX_SUBDIVISION_DEPTH:
+        raise ValueError(f"depth must be at most {MAX_SUBDIVISION_DEPTH}; got {depth}")
+    unit = np.array([0.0, 1.0])
+    pairs = [(p, unit, q, unit)] if hulls_may_intersect(p, q) else []
+    levels = []
+    for k in range(depth + 1):
+        if k:
+            halved = []
+            for a, s, b, t in pairs:
+                sa, tb = s.mean(), t.mean()
+                for pa, sp in zip(subdivide(a, 0.5), ([s[0], sa], [sa, s[1]])):
+                    for qb, tq in zip(subdivide(b, 0.5), ([t[0], tb], [tb, t[1]])):
+                        if hulls_may_intersect(pa, qb):
+                            halved.append((pa, np.array(sp), qb, np.array(tq)))
+            pairs = halved
+        if len(pairs) > MAX_HULL_PAIRS:
+            raise ValueError(f"more than {MAX_HULL_PAIRS} pairs of pieces survive at depth {k}: "
+                             "do the curves overlap along an arc?")
+        levels.append(HullPairs(
+            np.array([a for a, _, _, _ in pairs]).reshape(len(pairs), *p.shape),
+            np.array([b for _, _, b, _ in pairs]).reshape(len(pairs), *q.shape),
+            np.array([s for _, s, _, _ in pairs]).reshape(len(pairs), 2),
+            np.array([t for _, _, _, t in pairs]).reshape(len(pairs), 2)))
+    return levels
 
 
 # ---------------------------------------------------------------------------------------------

@@ -776,3 +776,80 @@ def test_S2_8_derivatives_by_forward_differences(b, k, t):
     assert exact_point(dk, t) == exact_curve_derivative(rows(b), t, k)
     if k == 1:
         assert curves.hodograph(b).tolist() == dk.tolist()
+
+
+# C3.T3.2 remark 5: intersecting two curves by shrinking hulls (curves.hull_intersection_pairs)
+
+def intersections_by_polylines(p, q, samples: int = 2000):
+    """The points where two planar Bézier curves cross, found without hulls: the crossings of
+    two fine polylines of the curves, refined by Newton's method on P(s) - Q(t) = 0.
+    Returns (s, t) pairs, shape (m, 2). For transversal crossings only (the test curves')."""
+    u = np.linspace(0.0, 1.0, samples + 1)
+    a, b = curves.evaluate(p, u), curves.evaluate(q, u)
+    d1, d2 = np.diff(a, axis=0), np.diff(b, axis=0)
+    # segments a_i + x d1_i and b_j + y d2_j, 0 <= x, y <= 1
+    den = d1[:, None, 0] * d2[None, :, 1] - d1[:, None, 1] * d2[None, :, 0]
+    w = b[None, :-1] - a[:-1, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = (w[..., 0] * d2[None, :, 1] - w[..., 1] * d2[None, :, 0]) / den
+        y = (w[..., 0] * d1[:, None, 1] - w[..., 1] * d1[:, None, 0]) / den
+    i, j = np.nonzero((x >= 0) & (x <= 1) & (y >= 0) & (y <= 1))
+    roots = []
+    dp, dq = curves.derivative(p, 1), curves.derivative(q, 1)
+    for s, t in zip(u[i] + x[i, j] / samples, u[j] + y[i, j] / samples):
+        for _ in range(20):
+            jac = np.column_stack([curves.evaluate(dp, s), -curves.evaluate(dq, t)])
+            s, t = np.array([s, t]) - np.linalg.solve(jac, curves.evaluate(p, s) - curves.evaluate(q, t))
+        if not any(abs(s - r[0]) < 1e-9 and abs(t - r[1]) < 1e-9 for r in roots):
+            roots.append((s, t))
+    return np.array(roots).reshape(-1, 2)
+
+
+HULL_TEST_PAIRS = [
+    (np.array([[0.0, 0.0], [0.35, 1.6], [0.65, -0.6], [1.0, 1.0]]), np.array([[0.0, 0.8], [0.4, 0.2], [0.7, 0.7], [1.0, 0.1]]), 3),
+    (np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]]), np.array([[0.0, 0.5], [2.0, 0.5]]), 2),
+    (np.array([[0.0, 0.0], [1.0, 3.0], [2.0, -2.0], [3.0, 1.0], [4.0, 0.0]]), np.array([[0.0, 0.4], [2.0, -0.6], [4.0, 0.6]]), 2),
+    (np.array([[0.0, 0.0], [0.25, 0.9], [0.8, 1.0], [1.0, 0.1]]), np.array([[0.0, 0.25], [0.25, 1.15], [0.8, 1.25], [1.0, 0.35]]), 0),
+]
+
+
+@pytest.mark.parametrize("p, q, crossings", HULL_TEST_PAIRS)
+def test_C3_T3_2_remark_5_surviving_hulls_hold_every_intersection(p, q, crossings):
+    # C3.T3.2 remark 5: halving both curves and keeping the pairs of pieces whose hulls overlap
+    # never loses an intersection point (convex hull property): at every depth each crossing
+    # P(s) = Q(t), found here from polylines and Newton's method, has a surviving pair with s and
+    # t in its intervals and the point in both hulls; the pairs stay few (about one per
+    # crossing, at most 4 each) and their parameter intervals have length 2^-k
+    roots = intersections_by_polylines(p, q)
+    assert len(roots) == crossings
+    levels = curves.hull_intersection_pairs(p, q, 10)
+    for k, level in enumerate(levels):
+        np.testing.assert_allclose(level.s[:, 1] - level.s[:, 0], 2.0**-k)
+        np.testing.assert_allclose(level.t[:, 1] - level.t[:, 0], 2.0**-k)
+        for piece, (lo, hi) in zip(level.p, level.s):  # each piece is the curve on its interval
+            np.testing.assert_allclose(piece, curves.restrict(p, lo, hi), atol=1e-12)
+        for s, t in roots:
+            point = curves.evaluate(p, s)
+            found = [m for m in range(len(level.s)) if level.s[m, 0] - 1e-12 <= s <= level.s[m, 1] + 1e-12
+                     and level.t[m, 0] - 1e-12 <= t <= level.t[m, 1] + 1e-12]
+            assert found, (k, s, t)
+            assert any(curves.hulls_may_intersect(level.p[m], [point]) and curves.hulls_may_intersect(level.q[m], [point])
+                       for m in found)
+        if k >= 4:
+            assert len(level.s) <= 4 * crossings
+    if crossings == 0:
+        assert len(levels[-1].s) == 0
+    else:  # the deepest pairs locate the crossings to 2^-10 in the parameters
+        mid = levels[-1].s.mean(axis=1)
+        assert all(np.min(np.abs(mid - s)) <= 2.0**-10 for s, _ in roots)
+
+
+def test_C3_T3_2_remark_5_overlapping_curves_are_refused(monkeypatch):
+    # a curve and itself share every point: the pairs double with every halving (each piece
+    # meets itself and its neighbours), and the search stops before they are too many
+    b = np.array([[0.0, 0.0], [1.0, 2.0], [2.0, 0.0]])
+    counts = [len(level.s) for level in curves.hull_intersection_pairs(b, b, 8)]
+    assert counts[-1] > 2**8 and all(c2 >= 2 * c1 for c1, c2 in zip(counts, counts[1:]))
+    monkeypatch.setattr(curves, "MAX_HULL_PAIRS", 500)  # (the limit itself is reached at depth 13)
+    with pytest.raises(ValueError, match="more than 500 pairs"):
+        curves.hull_intersection_pairs(b, b, 16)

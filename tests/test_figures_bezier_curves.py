@@ -160,3 +160,46 @@ def test_S2_4_two_cubics_figure_is_de_casteljau_level_three(t):
                                    curves.evaluate(points[:4], bezier_curves.T), atol=1e-14)
         np.testing.assert_allclose(np.column_stack([data["R curve"]["x"], data["R curve"]["y"]]),
                                    curves.evaluate(points[1:], bezier_curves.T), atol=1e-14)
+
+
+def _inside_closed_polygon(point, xs, ys, tol=1e-12):
+    """The point is in the convex counter-clockwise polygon with vertices (xs, ys)."""
+    v = np.column_stack([xs, ys])
+    if len(v) < 3:  # a segment or a point
+        return curves.hulls_may_intersect(v, [point])
+    e = np.roll(v, -1, axis=0) - v
+    return bool(np.all(e[:, 0] * (point[1] - v[:, 1]) - e[:, 1] * (point[0] - v[:, 0]) >= -tol))
+
+
+@pytest.mark.parametrize("pair", list(bezier_curves.INTERSECTION_PAIRS))
+def test_C3_T3_2_intersection_figure_hulls_hold_the_crossings(pair):
+    # C3.T3.2 remark 5: at every depth the shaded hulls of the first curve and those of the second
+    # both contain every crossing of the two curves (found from polylines and Newton's method, not
+    # from hulls); their number stays small; the pair that does not meet loses all its hulls
+    from test_chapter3_claims import intersections_by_polylines
+
+    fig = bezier_curves.intersection_figure()
+    p, q = bezier_curves.INTERSECTION_PAIRS[pair]
+    roots = intersections_by_polylines(p, q)
+    assert len(roots) == {"two cubics, three crossings": 3, "a parabola and a cubic": 2,
+                          "two arches that do not meet": 0}[pair]
+    depths = fig.controls[1].grid
+    assert depths == list(range(8))
+    for k in depths:
+        data = fig.compute(pair=pair, depth=k)
+        np.testing.assert_allclose(np.column_stack([data["p curve"]["x"], data["p curve"]["y"]]),
+                                   curves.evaluate(p, bezier_curves.T), atol=1e-14)
+        for name in ("p hulls", "q hulls"):
+            hulls = data[name]
+            for s, _ in roots:
+                point = curves.evaluate(p, s)
+                assert any(_inside_closed_polygon(point, xs, ys) for xs, ys in zip(hulls["xs"], hulls["ys"])), (k, name)
+            assert len(hulls["xs"]) == 1 if k == 0 else len(hulls["xs"]) <= 2 * max(1, len(roots))
+            # the piece on an interval of length h = 2^-k has edges h Δb_i (in the hull of the
+            # scaled edges), so its hull is at most n h max |Δb_i| across: the hulls shrink
+            curve = p if name == "p hulls" else q
+            bound = (len(curve) - 1) * np.linalg.norm(np.diff(curve, axis=0), axis=1).max() * 2.0**-k
+            assert all(max(np.ptp(xs), np.ptp(ys)) <= bound + 1e-12 for xs, ys in zip(hulls["xs"], hulls["ys"]))
+        if not len(roots):
+            assert ("no pair" in data["label"]["text"][0]) == (k >= 2)
+

@@ -574,29 +574,29 @@ def two_cubics_figure(t: float = 0.4):
                 "P": parts.xy(p[None, :])}
 
     fig = Figure("S2.4-two-cubics", compute, [Slider("t", "t", 0, 1, 0.02, t)],
-                 caption="The recursion of Theorem 2.11 for a quartic: Q is the cubic of b₀, …, b₃ "
+                 caption="The recursion for Bézier curves (Štampar's Theorem 2.11) for a quartic: Q is the cubic of b₀, …, b₃ "
                          "(green, dashed) and R the cubic of b₁, …, b₄ (orange, dashed). The point "
-                         "P(t) of the quartic (blue) divides the segment from Q(t) to R(t) in the ratio "
+                         "P(t) of the quartic (blue) divides the segment (red) from Q(t) to R(t) in the ratio "
                          "t : (1 − t), and that segment is tangent to the quartic at P(t). Move t, drag "
                          "the control points.",
                  alt="A quartic Bézier curve with five draggable control points, and the two cubic "
                      "curves of its first four and its last four control points, dashed. A segment "
                      "joins the points Q(t) and R(t) of the two cubics and touches the quartic at "
                      "its point P(t); a slider moves t.")
-    p = _plot("P(t) = (1 − t) Q(t) + t R(t)")
+    p = parts.xy_plot("P(t) = (1 − t) Q(t) + t R(t)", (-0.25, 1.25), (-0.35, 1.25), height=420, tools="reset,save")
     green, orange = style.PALETTE["green"], style.PALETTE["orange"]
     p.line("x", "y", source=fig.source("Q curve"), color=green, line_width=2, line_dash="dashed",
-           legend_label="Q: cubic of b₀…b₃")
+           legend_label="Q (b₀…b₃)")
     p.line("x", "y", source=fig.source("R curve"), color=orange, line_width=2, line_dash="dashed",
-           legend_label="R: cubic of b₁…b₄")
+           legend_label="R (b₁…b₄)")
     p.line("x", "y", source=fig.source("curve"), color=style.CURVE, line_width=style.CURVE_WIDTH,
            legend_label="quartic P")
     handles = _control_points(p, fig)
     p.line("x", "y", source=fig.source("QR"), color=style.PALETTE["vermillion"], line_width=2,
-           legend_label="Q(t) to R(t)")
-    p.scatter("x", "y", source=fig.source("Q"), color=green, size=10, legend_label="Q(t)")
-    p.scatter("x", "y", source=fig.source("R"), color=orange, size=10, legend_label="R(t)")
-    p.scatter("x", "y", source=fig.source("P"), color=style.PALETTE["vermillion"], size=12, legend_label="P(t)")
+           legend_label="Q(t)R(t)")
+    p.scatter("x", "y", source=fig.source("Q"), color=green, size=10)
+    p.scatter("x", "y", source=fig.source("R"), color=orange, size=10)
+    p.scatter("x", "y", source=fig.source("P"), color=style.PALETTE["vermillion"], size=12)
     style.legend_below(p, ncols=3)
     maps = parts.xy_maps("curve", bernstein.basis_matrix(n, T))
     maps += parts.xy_maps("Q curve", parts.matrix_of(lambda e: curves.evaluate(e[:-1], T), n))
@@ -607,3 +607,74 @@ def two_cubics_figure(t: float = 0.4):
     fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
+
+
+# -- C3.T3.2 remark 5: intersecting two curves by shrinking hulls ---------------------------
+
+_ARCH = np.array([[0.0, 0.0], [0.25, 0.9], [0.8, 1.0], [1.0, 0.1]])
+#: menu label -> the two curves (the first, blue; the second, orange)
+INTERSECTION_PAIRS = {
+    "two cubics, three crossings": (np.array([[0.0, 0.0], [0.35, 1.6], [0.65, -0.6], [1.0, 1.0]]),
+                                    np.array([[0.0, 0.8], [0.4, 0.2], [0.7, 0.7], [1.0, 0.1]])),
+    "a parabola and a cubic": (np.array([[0.0, 0.0], [0.5, 1.6], [1.0, 0.0]]),
+                               np.array([[0.05, 0.9], [0.3, -0.2], [0.8, 1.2], [1.0, 0.2]])),
+    "two arches that do not meet": (_ARCH, _ARCH + [0.0, 0.25]),
+}
+
+
+def _hull_patches(pieces, intervals) -> dict:
+    """The closed hulls of the distinct pieces (a piece may survive in several pairs)."""
+    xs, ys, seen = [], [], set()
+    for piece, interval in zip(pieces, intervals):
+        key = tuple(interval)
+        if key in seen:
+            continue
+        seen.add(key)
+        hull = curves.convex_hull(piece)
+        xs.append(hull[:, 0])
+        ys.append(hull[:, 1])
+    return {"xs": xs, "ys": ys}
+
+
+@register("C3.T3.2-intersection")
+def intersection_figure(depth: int = 2):
+    """C3.T3.2 remark 5, C3.3: the pairs of sub-curve hulls that survive k halvings close in on
+    the intersection points."""
+
+    def compute(pair, depth):
+        p, q = INTERSECTION_PAIRS[pair]
+        level = curves.hull_intersection_pairs(p, q, depth)[depth]
+        m = len(level.s)
+        if m:
+            pieces = "the whole curves" if depth == 0 else f"pieces of parameter length 1/{2**depth}"
+            text = f"k = {depth}: {m} pair{'s' if m != 1 else ''} with overlapping hulls ({pieces})"
+        else:
+            text = f"k = {depth}: no pair of hulls overlaps, so the curves do not meet"
+        return {"p curve": parts.curve(p), "q curve": parts.curve(q),
+                "p hulls": _hull_patches(level.p, level.s), "q hulls": _hull_patches(level.q, level.t),
+                "label": parts.text(text)}
+
+    controls = [Choice("pair", "curves", list(INTERSECTION_PAIRS)), Slider("depth", "halvings k", 0, 7, 1, depth)]
+    fig = Figure("C3.T3.2-intersection", compute, controls,
+                 caption="Intersecting two curves by shrinking hulls. Both curves are halved k times; a "
+                         "pair of pieces, one of each curve, is kept only while the convex hulls of "
+                         "their control points (shaded, blue for the first curve, orange for the "
+                         "second) overlap, and every kept pair is halved again. Pieces whose hulls are "
+                         "disjoint cannot meet (the convex hull property), so each intersection point "
+                         "stays inside a kept pair of hulls, and the hulls close in on it; for curves "
+                         "that do not meet, no pair is left after a few steps.",
+                 alt="Two Bézier curves in blue and orange with the shaded convex hulls of the "
+                     "pieces that survive k halvings; the hulls shrink around the points where the "
+                     "curves cross. A menu chooses the pair of curves and a slider sets k from 0 to 7.")
+    p = parts.xy_plot("hulls of the surviving pieces", (-0.1, 1.1), (-0.3, 1.3), height=440)
+    p.patches("xs", "ys", source=fig.source("p hulls"), fill_color=style.PALETTE["sky"], fill_alpha=0.35,
+              line_color=style.PALETTE["blue"], line_width=1, legend_label="first curve's hulls")
+    p.patches("xs", "ys", source=fig.source("q hulls"), fill_color=style.PALETTE["orange"], fill_alpha=0.3,
+              line_color=style.PALETTE["orange"], line_width=1, legend_label="second curve's hulls")
+    p.line("x", "y", source=fig.source("p curve"), color=style.CURVE, line_width=2.5, legend_label="first curve")
+    p.line("x", "y", source=fig.source("q curve"), color=style.PALETTE["orange"], line_width=2.5,
+           legend_label="second curve")
+    style.legend_below(p, ncols=2)
+    fig.layout = fig.with_readout("label", p)
+    return fig
+
