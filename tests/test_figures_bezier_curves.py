@@ -203,3 +203,38 @@ def test_C3_T3_2_intersection_figure_hulls_hold_the_crossings(pair):
         if not len(roots):
             assert ("no pair" in data["label"]["text"][0]) == (k >= 2)
 
+
+def test_C3_5_heart_spline_keeps_its_side_joins_gc1_while_dragged():
+    # C3.5 (Chang fig. 3.8), Bézier splines: the four cubics of the heart join end to end in a
+    # closed outline; at the side joins the tangent directions agree (checked here from the
+    # derivatives, not with the GC1 formula) for the starting points and for moved ones, while
+    # the tip and the dip are corners at the start
+    fig = bezier_curves.spline_heart_figure()
+    rng = np.random.default_rng(35)
+    for moved in (np.zeros((10, 2)), rng.uniform(-0.2, 0.2, (10, 2)), rng.uniform(-0.2, 0.2, (10, 2))):
+        points = bezier_curves.HEART_POINTS + moved
+        data = fig.compute(points=points)
+        pieces = [np.column_stack([data[f"polygon {k}"]["x"], data[f"polygon {k}"]["y"]]) for k in range(4)]
+        assert all(len(piece) == 4 for piece in pieces)
+        for k in range(4):  # C0 everywhere, the outline closes
+            np.testing.assert_array_equal(pieces[k][-1], pieces[(k + 1) % 4][0])
+        outline = np.column_stack([data["outline"]["x"], data["outline"]["y"]])
+        np.testing.assert_allclose(outline, np.vstack([curves.evaluate(piece, bezier_curves.T) for piece in pieces]),
+                                   atol=1e-14)
+        for k in range(4):  # the reader's points are the pieces' points, except the two computed ones
+            reader = {0: [0, 1, 2, 3], 1: [3, None, 4, 5], 2: [5, 6, None, 7], 3: [7, 8, 9, 0]}[k]
+            for j, i in enumerate(reader):
+                if i is not None:
+                    np.testing.assert_array_equal(pieces[k][j], points[i])
+        np.testing.assert_allclose(np.column_stack([data["computed"]["x"], data["computed"]["y"]]),
+                                   [pieces[1][1], pieces[2][2]], atol=1e-15)
+
+        def turn(k):  # angle between the tangent leaving piece k and the one entering piece k + 1
+            out = curves.evaluate(curves.derivative(pieces[k], 1), 1.0)
+            into = curves.evaluate(curves.derivative(pieces[(k + 1) % 4], 1), 0.0)
+            return np.arctan2(out[0] * into[1] - out[1] * into[0], out @ into)
+
+        assert abs(turn(0)) < 1e-12 and abs(turn(2)) < 1e-12  # the side joins: GC1
+        if not moved.any():
+            assert abs(turn(1)) > 0.5 and abs(turn(3)) > 0.5  # the dip and the tip: corners
+

@@ -678,3 +678,77 @@ def intersection_figure(depth: int = 2):
     fig.layout = fig.with_readout("label", p)
     return fig
 
+
+# -- C3.5: a Bézier spline drawing a heart (Chang fig. 3.8) ---------------------------------
+
+#: The reader's points of the heart, counter-clockwise from the tip: the tip, the two points
+#: of the lower right piece, the right join J_R, a point of the upper right piece, the dip,
+#: a point of the upper left piece, the left join J_L and the two points of the lower left piece.
+HEART_POINTS = np.array([[0.0, -1.0], [0.35, -0.6], [1.0, -0.15], [1.0, 0.35], [0.25, 1.15], [0.0, 0.6],
+                         [-0.25, 1.15], [-1.0, 0.35], [-1.0, -0.15], [-0.35, -0.6]])
+HEART_ALPHA = 1.5  # q1 − J = α (J − p2) at both side joins
+
+
+def heart_pieces(points, alpha: float = HEART_ALPHA) -> list:
+    """The four cubic pieces of the heart from the reader's ten points: at the side joins the
+    point after the join comes from cagd's GC1 condition (splines.gc1_join), so they stay GC1."""
+    b = np.asarray(points, dtype=float)
+    lower_right = b[[0, 1, 2, 3]]
+    lower_left = b[[7, 8, 9, 0]]
+    after_right = splines.gc1_join(lower_right, alpha)[1]
+    after_left = splines.gc1_join(curves.reverse(lower_left), alpha)[1]  # the left join, seen from below
+    upper_right = np.vstack([b[3], after_right, b[4], b[5]])
+    upper_left = np.vstack([b[5], b[6], after_left, b[7]])
+    return [lower_right, upper_right, upper_left, lower_left]
+
+
+@register("C3.5-spline")
+def spline_heart_figure():
+    """C3.5 (Chang fig. 3.8): a heart drawn as a spline of four cubics, GC1 at the side joins."""
+    n = len(HEART_POINTS) - 1
+    basis = bernstein.basis_matrix(3, T)
+
+    def compute(points=HEART_POINTS):
+        pieces = heart_pieces(points)
+        out = {"points": parts.xy(points),
+               "computed": parts.xy(np.vstack([pieces[1][1], pieces[2][2]])),
+               "outline": parts.xy(np.vstack([curves.evaluate(piece, T) for piece in pieces]))}
+        out.update({f"polygon {k}": parts.xy(piece) for k, piece in enumerate(pieces)})
+        return out
+
+    fig = Figure("C3.5-spline", compute,
+                 caption="A Bézier spline: a heart made of four cubic pieces (blue), each with its "
+                         "control polygon (dashed). At the two side joins the pieces meet GC1: the "
+                         "point after the join (filled, orange) is not yours to drag but is computed "
+                         "from the GC1 condition q₁ − J = α(J − p₂), α = 3/2, so when you drag a join "
+                         "or its neighbour below it, the outline stays smooth there. The tip and the dip "
+                         "are joins too, GC0 only: corners, on purpose. Drag the hollow points.",
+                 alt="A heart-shaped closed curve made of four cubic Bézier pieces with their dashed "
+                     "control polygons; ten hollow control points can be dragged, and two filled "
+                     "points next to the side joins move with them so that the joins stay smooth.")
+    p = parts.xy_plot("a heart of four cubics", (-1.6, 1.6), (-1.3, 1.5), equal_aspect=True, tools="reset,save")
+    colors = [style.PALETTE[c] for c in ("green", "purple", "green", "purple")]
+    for k in range(4):
+        legend = {"legend_label": "control polygons"} if k == 0 else {}
+        p.line("x", "y", source=fig.source(f"polygon {k}"), color=colors[k], line_width=1.2, line_dash="dashed",
+               **legend)
+    p.line("x", "y", source=fig.source("outline"), color=style.CURVE, line_width=style.CURVE_WIDTH,
+           legend_label="the spline")
+    handles = p.scatter("x", "y", source=fig.source("points"), color=style.POLYGON, fill_color="white",
+                        line_width=2, size=style.POINT_SIZE, legend_label="drag these")
+    p.scatter("x", "y", source=fig.source("computed"), color=style.PALETTE["orange"], size=10,
+              legend_label="computed (GC1)")
+    style.legend_below(p, ncols=2)
+
+    def piece_matrix(k):
+        return parts.matrix_of(lambda e: heart_pieces(e)[k], n)
+
+    maps = parts.xy_maps("computed", parts.matrix_of(lambda e: np.vstack([heart_pieces(e)[1][1],
+                                                                          heart_pieces(e)[2][2]]), n))
+    maps += parts.xy_maps("outline", np.vstack([basis @ piece_matrix(k) for k in range(4)]))
+    for k in range(4):
+        maps += parts.xy_maps(f"polygon {k}", piece_matrix(k))
+    fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
+    fig.layout = p
+    return fig
+
