@@ -238,3 +238,46 @@ def test_C3_5_heart_spline_keeps_its_side_joins_gc1_while_dragged():
         if not moved.any():
             assert abs(turn(1)) > 0.5 and abs(turn(3)) > 0.5  # the dip and the tip: corners
 
+
+def _inside_polygon(point, polygon) -> bool:
+    """Even-odd rule for a closed polygon (any shape)."""
+    x, y = point
+    inside = False
+    for (x1, y1), (x2, y2) in zip(polygon, np.roll(polygon, -1, axis=0)):
+        if (y1 > y) != (y2 > y) and x < x1 + (y - y1) * (x2 - x1) / (y2 - y1):
+            inside = not inside
+    return inside
+
+
+def test_C3_3_convex_sets_figure_ellipse_is_convex_crescent_is_not():
+    # C3.3 (Chang fig. 3.2): the segments are the segments of the dragged points; the left set is
+    # convex (segments between its points stay in it); the crescent holds both of its starting
+    # points but not the middle of their segment
+    fig = bezier_curves.convex_sets_figure()
+    data = fig.compute()
+    points = bezier_curves.SET_POINTS
+    for k in range(2):
+        np.testing.assert_array_equal(np.column_stack([data[f"segment {k}"]["x"], data[f"segment {k}"]["y"]]),
+                                      points[2 * k: 2 * k + 2])
+    ellipse, crescent = bezier_curves.ellipse_boundary(), bezier_curves.crescent_boundary()
+    # the crescent's vertices lie on its two circles, inside/outside the other one
+    centre, big, small, shift = (bezier_curves.CRESCENT_CENTRE, bezier_curves.CRESCENT_R,
+                                 bezier_curves.CRESCENT_r, bezier_curves.CRESCENT_SHIFT)
+    d_big = np.linalg.norm(crescent - centre, axis=1)
+    d_small = np.linalg.norm(crescent - centre - [shift, 0], axis=1)
+    on_big, on_small = np.isclose(d_big, big), np.isclose(d_small, small)
+    assert np.all(on_big | on_small) and np.all(d_small[on_big] >= small - 1e-9) and np.all(d_big[on_small] <= big + 1e-9)
+    a, b, c, d = points
+    for p in (a, b):
+        assert _inside_polygon(p, ellipse)
+    for p in (c, d):
+        assert _inside_polygon(p, crescent) and np.linalg.norm(p - centre) < big and np.linalg.norm(p - centre - [shift, 0]) > small
+    assert not _inside_polygon((c + d) / 2, crescent)  # the crescent's segment leaves it
+    rng = np.random.default_rng(33)
+    lam = np.linspace(0, 1, 41)
+    for _ in range(200):  # random pairs in the ellipse: their segments stay inside
+        u = rng.uniform(-1, 1, (2, 2))
+        u = u[np.sum(u**2, axis=1) < 0.95]
+        q = bezier_curves.CONVEX_SET_CENTRE + u * bezier_curves.CONVEX_SET_RADII
+        if len(q) == 2:
+            assert all(_inside_polygon((1 - s) * q[0] + s * q[1], ellipse) for s in lam)

@@ -752,3 +752,71 @@ def spline_heart_figure():
     fig.layout = p
     return fig
 
+
+# -- C3.3: convex and non-convex sets (Chang fig. 3.2) --------------------------------------
+
+_ANGLES = np.linspace(0.0, 2 * np.pi, 97)
+CONVEX_SET_CENTRE, CONVEX_SET_RADII = np.array([-1.1, 0.0]), np.array([0.8, 0.65])
+#: the crescent: the disc of radius R about its centre minus the disc of radius r shifted by s
+CRESCENT_CENTRE, CRESCENT_R, CRESCENT_r, CRESCENT_SHIFT = np.array([1.0, 0.0]), 0.8, 0.65, 0.45
+#: two points in each set: the ellipse's, then the crescent's (its two horns)
+SET_POINTS = np.array([[-1.6, -0.25], [-0.6, 0.35], [1.15, 0.7], [1.15, -0.7]])
+
+
+def ellipse_boundary() -> np.ndarray:
+    """The boundary of the convex set: an ellipse, as a closed polygon (97 vertices)."""
+    return CONVEX_SET_CENTRE + CONVEX_SET_RADII * np.column_stack([np.cos(_ANGLES), np.sin(_ANGLES)])
+
+
+def crescent_boundary(samples: int = 97) -> np.ndarray:
+    """The boundary of the crescent: the big circle's arc outside the small disc, then the small
+    circle's arc inside the big disc, backwards (a closed polygon)."""
+    big, small, s = CRESCENT_R, CRESCENT_r, CRESCENT_SHIFT
+    # the circles |z| = R and |z - (s, 0)| = r meet where x = (R² − r² + s²) / (2s)
+    x = (big**2 - small**2 + s**2) / (2 * s)
+    a, b = np.arccos(x / big), np.arccos((x - s) / small)
+    outer = np.linspace(a, 2 * np.pi - a, samples)
+    inner = np.linspace(2 * np.pi - b, b, samples)
+    pts = np.vstack([big * np.column_stack([np.cos(outer), np.sin(outer)]),
+                     [s, 0.0] + small * np.column_stack([np.cos(inner), np.sin(inner)])])
+    return CRESCENT_CENTRE + pts
+
+
+@register("C3.3-convex-sets")
+def convex_sets_figure():
+    """C3.3 (Chang fig. 3.2): a segment between two points of a convex set stays in it; in a
+    crescent it can leave."""
+    n = len(SET_POINTS) - 1
+
+    def compute(points=SET_POINTS):
+        points = np.asarray(points, dtype=float)
+        return {"points": parts.xy(points), "segment 0": parts.xy(points[:2]), "segment 1": parts.xy(points[2:])}
+
+    fig = Figure("C3.3-convex-sets", compute,
+                 caption="Convex or not. A set is convex when the segment between any two of its "
+                         "points lies in it. Drag the two points in the ellipse (left): wherever they "
+                         "are, their segment stays inside. In the crescent (right) it need not: parts of "
+                         "the segment outside the set are drawn with a wide red band, as for the two "
+                         "horns of the crescent at the start.",
+                 alt="Left: a shaded ellipse with two draggable points joined by a segment; right: a "
+                     "shaded crescent with two draggable points whose segment crosses the hollow of "
+                     "the crescent, where it is underlined in red.")
+    p = parts.xy_plot("a convex set and a non-convex one", (-2.1, 2.1), (-1.1, 1.1), equal_aspect=True,
+                      tools="reset,save")
+    # the segments first in wide red, the sets over them (opaque): only the parts outside stay red
+    for k in range(2):
+        p.line("x", "y", source=fig.source(f"segment {k}"), color=style.WARNING, line_width=9, line_alpha=0.8,
+               **({"legend_label": "outside the set"} if k == 0 else {}))
+    for boundary, label in ((ellipse_boundary(), "convex"), (crescent_boundary(), "not convex")):
+        p.patch(boundary[:, 0], boundary[:, 1], fill_color=style.HULL_FILL, fill_alpha=1,
+                line_color=style.PALETTE["blue"], line_width=2)
+    for k in range(2):
+        p.line("x", "y", source=fig.source(f"segment {k}"), color=style.POLYGON, line_width=2,
+               **({"legend_label": "segment"} if k == 0 else {}))
+    handles = p.scatter("x", "y", source=fig.source("points"), color=style.POLYGON, fill_color="white",
+                        line_width=2, size=style.POINT_SIZE)
+    style.legend_below(p, ncols=2)
+    maps = parts.xy_maps("segment 0", np.eye(n + 1)[:2]) + parts.xy_maps("segment 1", np.eye(n + 1)[2:])
+    fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
+    fig.layout = p
+    return fig
