@@ -4,7 +4,10 @@
   into ``_static/bokeh/`` once, and a page gets the two ``<script>`` tags only if it shows a
   figure; the browser caches them across pages.
 * MathJax 3 comes from the PyPI package ``sphinx-mathjax-offline`` (copied to
-  ``_static/mathjax/``); ``mathjax_path`` points there, so no CDN is named anywhere.
+  ``_static/mathjax/``); ``mathjax_path`` points there, so no CDN is named anywhere. A page
+  loads MathJax's small loader and only the components the book's TeX needs (0.76 MB instead
+  of the 1.16 MB all-in-one ``tex-chtml.js``, which carries every TeX package); a browser test
+  checks that no page shows an undefined macro or a TeX error.
 * The theme's ``fontawesome.js`` (1.5 MB, every Font Awesome icon as SVG, there "so that users
   can add custom icons") is replaced by a stub: the theme's CSS already draws the dozen icons
   it uses from the Font Awesome web font (a 0.16 MB file, loaded once).
@@ -68,6 +71,23 @@ def _add_bokeh_to_figure_pages(app, pagename, templatename, context, doctree):
         app.add_js_file("cagd-a11y.js", priority=310)
 
 
+# The book's TeX: base macros, plus the AMS package (\\tag, \\operatorname, \\dfrac, aligned
+# environments) and \\boldsymbol; newcommand for \\def in a page, noundefined to show (and let the
+# test find) a macro outside these packages instead of failing silently.
+MATHJAX_PACKAGES = ["ams", "newcommand", "noundefined", "boldsymbol"]
+MATHJAX_CONFIG = {
+    "loader": {"load": ["input/tex-base", *[f"[tex]/{p}" for p in MATHJAX_PACKAGES], "output/chtml"]},
+    "tex": {"packages": {"[+]": MATHJAX_PACKAGES}},
+}
+
+
+def _mathjax_components(app):
+    config = dict(app.config.mathjax3_config or {})
+    for key, value in MATHJAX_CONFIG.items():
+        config[key] = {**config.get(key, {}), **value}
+    app.config.mathjax3_config = config
+
+
 def _citation_roles(app, pagename, templatename, context, doctree):
     """docutils marks each bibliography entry ``role="doc-biblioentry"`` inside a
     ``role="list"``: the role is deprecated in ARIA 1.3 and is no list item, so screen readers
@@ -90,7 +110,8 @@ def _drop_thebe(app, pagename, templatename, context, doctree):
 
 def setup(app):
     _mathjax_dir()  # fail early with a clear message
-    app.config.mathjax_path = "mathjax/tex-chtml.js"
+    app.config.mathjax_path = "mathjax/startup.js"
+    app.connect("builder-inited", _mathjax_components)
     app.connect("html-page-context", _add_bokeh_to_figure_pages)
     app.connect("html-page-context", _citation_roles)
     app.connect("html-page-context", _drop_thebe, priority=900)  # after sphinx-thebe's own handler

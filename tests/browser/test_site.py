@@ -443,3 +443,29 @@ def test_every_chapter_with_code_offers_its_notebook_and_says_how_to_run_it(site
         assert all(not c.outputs for c in cells)
         assert "setup()" in cells[0].source
     assert chapters >= 7
+
+
+def test_every_formula_is_typeset_with_the_packages_the_book_loads(browser, server):
+    """book/_ext/cagd_assets.py loads only some MathJax components: no page may then show a
+    TeX error or an undefined macro (MathJax marks both in the formula)."""
+    found, formulas = [], 0
+    for page_path in TOC_PAGES:
+        context, page, problems, _ = _open(browser, f"{server}/{page_path}")
+        try:
+            page.evaluate("async () => { if (window.MathJax && MathJax.startup) await MathJax.startup.promise; }")
+            # each formula's internal MathML: a TeX error is an <merror>, an undefined macro
+            # (package noundefined) a red <mtext>; the rendered CHTML draws glyphs from CSS
+            result = page.evaluate("""() => {
+                const bad = [], items = window.MathJax && MathJax.startup && MathJax.startup.document
+                                        ? [...MathJax.startup.document.math] : [];
+                for (const item of items)
+                    if (/<merror|mathcolor="red"/.test(MathJax.startup.toMML(item.root))) bad.push(item.math);
+                const untypeset = [...document.querySelectorAll('.math')].filter(e => !e.querySelector('mjx-container'));
+                return {formulas: items.length, bad: bad, untypeset: untypeset.length}; }""")
+            formulas += result["formulas"]
+            found += [f"{page_path}: {k} {v}" for k, v in result.items() if k != "formulas" and v]
+            assert not problems, "\n".join(problems)
+        finally:
+            context.close()
+    assert not found, "\n".join(found)
+    assert formulas > 3000
