@@ -9,6 +9,7 @@ parts:
       - file: book/bernstein
       - file: book/bezier-curves
       - file: book/rational-curves
+      - file: book/ph-curves
   - caption: Surfaces
     numbered: true
     chapters:

@@ -10,6 +10,8 @@ curves      Bézier curves in R^d: hodograph, curvature, subdivision, restrictio
 planar      planar curves: convex polygons and curves, inflections, cusps, loops of cubics
 splines     geometric joins (GC0-GC2) and C^r splines of Bézier segments over knots
 rational    rational Bézier curves: weights, homogeneous form, Farin points, exact arcs
+ph          planar Pythagorean-hodograph curves: complex preimage, exact arc length, rational
+            offsets, PH cubic polygons, Hermite interpolation by PH quintics
 circle      the quarter-circle study and the shape classification of planar cubics
 barycentric area (barycentric) coordinates w.r.t. a triangle, the 7 sign regions, change of
             the coordinate triangle
@@ -34,6 +36,7 @@ from . import (
     curves,
     operator,
     patch_positivity,
+    ph,
     planar,
     positivity,
     rational,
@@ -50,6 +53,7 @@ __all__ = [
     "curves",
     "operator",
     "patch_positivity",
+    "ph",
     "planar",
     "positivity",
     "rational",

@@ -27,7 +27,9 @@ COVERED = ["C1.1", "C2.1", "C2.2", "C2.3", "C2.4", "C2.T2.1", "C2.E1", "C2.5", "
            "C6.T6.7", "C6.T6.8",
            "C7.1", "C7.T7.1", "C7.2", "C7.3", "C7.T7.2", "C7.4", "C7.E1",
            "C8.1", "C8.T8.1", "C8.T8.2", "C8.T8.3", "C8.2", "C8.T8.4", "C8.3", "C8.T8.5", "C8.4", "C8.T8.6",
-           "C8.5", "C8.T8.7", "C8.T8.8", "C8.6", "C8.7"]
+           "C8.5", "C8.T8.7", "C8.T8.8", "C8.6", "C8.7",
+           # the chapter on PH curves that Štampar's title promised (written from Farouki's work)
+           "S0", "S0.1", "S0.2", "S0.3", "S0.4", "S0.5", "S0.6"]
 
 
 @pytest.mark.parametrize("item", COVERED)

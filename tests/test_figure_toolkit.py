@@ -90,7 +90,7 @@ def test_drag_maps_agree_with_compute(fid):
             expected = fig.compute(**dict(zip(names, combo)), **fig.drag_values(data))
             for m in fig.drag.maps:
                 matrix = fig.map_matrices(m)[combo_index if callable(m.matrix) else 0]
-                v = np.asarray(data[m.input], float)
+                v = m.vector(data)  # the input column, or the products of complex points (S0.2)
                 if m.weights is None:
                     got = matrix @ v + fig.map_offset(m, matrix)
                 else:
@@ -459,3 +459,67 @@ def test_readout_tables_of_the_book_are_compute(fid):
             data[c.column] = column
         expected = fig.compute(**fig.drag_values(data))[fig.table.source]["text"][0]
         assert texts[codes[k]] == expected, combos[k]
+
+
+# -- LinearMap of products (PH curves are quadratic in their complex preimage points, S0.2) --
+
+def test_map_of_products_multiplies_the_complex_points_in_pairs():
+    from cagd.plot import LinearMap
+
+    data = {"x": [1.0, 2.0, -0.5], "y": [0.5, -1.0, 3.0]}
+    z = [complex(x, y) for x, y in zip(data["x"], data["y"])]
+    pairs = [(0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)]  # j <= k, row by row
+    kinds = {"real": lambda a, b: (a * b).real, "imag": lambda a, b: (a * b).imag,
+             "real_conj": lambda a, b: (a * b.conjugate()).real, "abs": lambda a, b: abs(a) * abs(b)}
+    for kind, f in kinds.items():
+        m = LinearMap("t", "x", np.eye(6), input=("x", "y"), products=kind)
+        np.testing.assert_allclose(m.vector(data), [f(z[j], z[k]) for j, k in pairs], rtol=1e-15)
+
+
+def test_map_of_products_needs_a_pair_of_columns_and_a_known_kind():
+    from cagd.plot import LinearMap
+
+    with pytest.raises(ValueError, match="input must be the pair"):
+        LinearMap("t", "x", np.eye(3), input="x", products="real")
+    with pytest.raises(ValueError, match="products must be one of"):
+        LinearMap("t", "x", np.eye(3), input=("x", "y"), products="complex")
+    with pytest.raises(ValueError, match="takes no weights"):
+        LinearMap("t", "x", np.eye(3), input=("x", "y"), products="real", weights="w")
+    with pytest.raises(ValueError, match="input must be a column name"):
+        LinearMap("t", "x", np.eye(3), input=("x", "y"))
+
+
+def test_drag_js_computes_the_products_as_the_python_reference(tmp_path):
+    """js/drag.js, run by node on a stub of the Bokeh objects, gives M v + offset with v the
+    products of LinearMap.vector."""
+    import json
+    import shutil
+    import subprocess
+
+    from cagd.plot import LinearMap
+    from cagd.plot.js import code
+
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("node is not installed")
+    rng = np.random.default_rng(11)
+    data = {"x": list(rng.normal(size=3)), "y": list(rng.normal(size=3))}
+    matrix = rng.normal(size=(5, 6))
+    offset = rng.normal(size=5)
+    script = f"""
+const points = {{data: {json.dumps(data)}, change: {{emit() {{}}}}}};
+const pinned = {{}};
+const controls = [], grids = [];
+const targets = {{}};
+const kinds = ["real", "imag", "real_conj", "abs"];
+const maps = kinds.map(k => {{ targets[k] = {{data: {{}}}}; return [targets[k], "v", 0, ["x", "y"], null, k]; }});
+const matrix_sets = [[[{json.dumps(matrix.ravel().tolist())}, 5, 6, {json.dumps(offset.tolist())}]]];
+{code("drag")}
+console.log(JSON.stringify(kinds.map(k => Array.from(targets[k].data.v))));
+"""
+    path = tmp_path / "drag_test.js"
+    path.write_text(script)
+    out = json.loads(subprocess.run([node, str(path)], capture_output=True, text=True, check=True).stdout)
+    for kind, got in zip(["real", "imag", "real_conj", "abs"], out):
+        m = LinearMap("t", "v", matrix, input=("x", "y"), products=kind, offset=offset)
+        np.testing.assert_allclose(got, matrix @ m.vector(data) + offset, rtol=1e-13, atol=1e-13)

@@ -22,7 +22,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from cagd import circle, curves, planar, splines
+from cagd import circle, curves, ph, planar, splines
 
 F = Fraction
 NAN, INF = float("nan"), float("inf")
@@ -38,6 +38,9 @@ def quarter(lam) -> np.ndarray:
 
 
 CUSP, LOOP, INFLECTED = quarter(2.0), quarter(3.0), quarter(4 / 3)
+PH_W = np.array([[1.0, -0.4], [0.55, 0.1], [1.0, 0.45]])  # the preimage of a PH quintic (S0.3)
+PH_CUBIC_W = np.array([[1.0, 0.0], [1.0, 1.0]])
+PH_CUBIC = np.array([[0.0, 0.0], [1 / 3, 0.0], [2 / 3, 1 / 3], [2 / 3, 1.0]])  # its control points
 P_JOIN = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]])
 Q_JOIN = np.array([[2.0, 1.0], [4.0, 1.0], [5.0, 2.0]])  # GC1, not C1
 SEGMENTS = [ARCH, np.array([[4.0, 0.0], [5.0, -2.0], [5.0, -6.0], [9.0, 1.0]])]
@@ -113,16 +116,50 @@ CALLS = {
             lams, mus, method=method
         ),
     },
+    ph: {  # S0: planar PH curves (w: the preimage as rows (a_k, b_k), or complex)
+        "preimage_pairs": lambda w=PH_W, name="w": ph.preimage_pairs(w, name),
+        "hodograph": lambda w=PH_W: ph.hodograph(w),
+        "control_points": lambda w=PH_W, p0=(0.5, 0.5): ph.control_points(w, p0),
+        "evaluate": lambda w=PH_W, t=0.3, p0=(0.0, 0.0): ph.evaluate(w, t, p0),
+        "speed": lambda w=PH_W: ph.speed(w),
+        "arc_length_polynomial": lambda w=PH_W: ph.arc_length_polynomial(w),
+        "arc_length": lambda w=PH_W, t=0.3: ph.arc_length(w, t),
+        "length": lambda w=PH_W: ph.length(w),
+        "parameter_at_length": lambda w=PH_W, s=0.5: ph.parameter_at_length(w, s),
+        "quadrature_length": lambda points=ARCH, nodes=8: ph.quadrature_length(points, nodes),
+        "unit_tangent": lambda w=PH_W, t=0.3: ph.unit_tangent(w, t),
+        "unit_normal": lambda w=PH_W, t=0.3: ph.unit_normal(w, t),
+        "curvature": lambda w=PH_W, t=0.3: ph.curvature(w, t),
+        "tangent_angle": lambda w=PH_W, t=(0.0, 0.3, 1.0): ph.tangent_angle(w, t),
+        "offset": lambda w=PH_W, d=0.2, p0=(0.0, 0.0): ph.offset(w, d, p0),
+        "offset_cusps": lambda w=PH_W, d=-0.4: ph.offset_cusps(w, d),
+        "cubic_polygon_conditions": lambda points=PH_CUBIC: ph.cubic_polygon_conditions(points),
+        "is_ph_cubic": lambda points=PH_CUBIC, rtol=1e-9: ph.is_ph_cubic(points, rtol=rtol),
+        "cubic_preimage": lambda points=PH_CUBIC, rtol=1e-9: ph.cubic_preimage(points, rtol=rtol),
+        "tschirnhausen": lambda s=0.3: ph.tschirnhausen(s),
+        "tschirnhausen_form": lambda w=PH_CUBIC_W, p0=(0.0, 0.0): ph.tschirnhausen_form(w, p0),
+        "rotation_index": lambda w=PH_W: ph.rotation_index(w),
+        "bending_energy": lambda w=PH_W: ph.bending_energy(w),
+        "hermite_quintics": lambda p0=(0.0, 0.0), p1=(1.0, 0.0), d0=(1.0, 1.0), d1=(1.0, -1.0): ph.hermite_quintics(
+            p0, p1, d0, d1
+        ),
+        "good_hermite_quintic": lambda p0=(0.0, 0.0), p1=(1.0, 0.0), d0=(1.0, 1.0), d1=(1.0, -1.0): (
+            ph.good_hermite_quintic(p0, p1, d0, d1)
+        ),
+    },
 }
 
 #: public names that are not functions (classes of results, constants)
 NOT_FUNCTIONS = {
+    ph: {"TschirnhausenForm", "HermiteQuintic"},
     splines: {"JoinReport", "SplineContinuity"},
     circle: {"LAMBDA0", "ERROR_CONSTANT", "ERROR_BOUND", "ERROR_MAX", "ERROR_ARGMAX", "CUSP_LAMBDA", "SHAPES"},
 }
 
 #: the kind of each argument, by its name (every public function names its arguments alike) ...
 KIND = {
+    "w": "points", "p0": "point", "p1": "point", "d0": "point", "d1": "point", "d": "real", "s": "parameters",
+    "nodes": "count", "name": "name",
     "points": "points", "p": "points", "q": "points", "a": "points",
     "t": "parameters", "u": "parameters", "lams": "parameters", "mus": "parameters",
     "t0": "real", "b": "real", "eta": "real", "lam": "real", "mu": "real",
@@ -135,6 +172,7 @@ KIND = {
 KIND_HERE = {
     ("restrict", "a"): "real", ("classify", "lam"): "positive", ("classify", "mu"): "positive",
     ("cusp_curve", "lam"): "parameters",
+    ("control_points", "p0"): "point or None", ("evaluate", "p0"): "point or None",  # None: the origin
 }
 
 
@@ -183,10 +221,16 @@ BAD_VALUES = {
         ("abc", TypeError), (None, TypeError), ([False, True, True], TypeError), ([-1e308, 1e308, 1.5e308], ValueError),
     ],
     "method": [("guess", ValueError), (None, ValueError), (3, ValueError)],
+    "point": [  # a point of the plane: a pair or a complex number (a real x is x + 0i)
+        (NAN, ValueError), ([0.0, INF], ValueError), ([1.0, 2.0, 3.0], ValueError), (None, TypeError),
+        ("abc", TypeError), (True, TypeError), ([True, False], TypeError), ({}, TypeError),
+    ],
+    "name": [],  # the name errors are given under (any string)
 }
 BAD_VALUES["positive"] = BAD_VALUES["real"] + [
     (0.0, ValueError), (-1.0, ValueError), (0, ValueError), (F(-1, 2), ValueError),
 ]
+BAD_VALUES["point or None"] = [(v, e) for v, e in BAD_VALUES["point"] if v is not None]
 BAD_VALUES["count or None"] = [(v, e) for v, e in BAD_VALUES["count"] if v is not None]
 
 CASES = [
@@ -200,21 +244,21 @@ def _public_functions(module) -> set[str]:
     return set(module.__all__) - NOT_FUNCTIONS.get(module, set())
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph], ids=lambda m: m.__name__)
 def test_every_public_name_is_in_the_table(module):
     # a new public function must come with its good call in CALLS
     assert set(CALLS[module]) == _public_functions(module)
     assert NOT_FUNCTIONS.get(module, set()) <= set(module.__all__)
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph], ids=lambda m: m.__name__)
 def test_every_argument_of_every_function_has_a_kind(module):
     for func, call in CALLS[module].items():
         assert list(inspect.signature(call).parameters) == _signature(module, func), func  # each can be replaced
     assert [(f, arg) for m, f, arg, kind in ARGUMENTS if m is module and kind not in BAD_VALUES] == []
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph], ids=lambda m: m.__name__)
 def test_the_good_calls_work(module):
     for func, call in CALLS[module].items():
         call()  # raises if the table's good input is not good

@@ -26,7 +26,8 @@ def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_s
     the frame of ``matrix_sets`` (:meth:`Figure.matrix_sets`); with one frame, pass none.
     """
     sets, which = matrix_sets
-    maps = [[models.sources[m.target], m.column, k, m.input, m.weights] for m, k in zip(fig.drag.maps, which)]
+    maps = [[models.sources[m.target], m.column, k, list(m.input) if m.products else m.input, m.weights,
+             m.products] for m, k in zip(fig.drag.maps, which)]
     callback = CustomJS(args=dict(points=models.sources[fig.drag.points], pinned=fig.drag.pinned, maps=maps,
                                   matrix_sets=sets, controls=controls, grids=grids),
                         code=code("drag"))

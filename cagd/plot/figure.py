@@ -228,18 +228,58 @@ class LinearMap:
     curve is linear in homogeneous coordinates: one division). ``matrix`` is an array from
     ``cagd``, or a function of the figure's frame-control values returning one, when the map
     depends on a slider (the de Casteljau levels at t, say).
+
+    With ``products`` the map is quadratic in the points, which the browser reads as complex
+    numbers ``z_j = x_j + i y_j`` from the two columns ``input = (x column, y column)``: it
+    multiplies them in pairs, ``j <= k`` in the order (0,0), (0,1), ..., (0,n), (1,1), ...,
+    (n,n), and applies ``matrix`` (with ``(n+1)(n+2)/2`` columns) and ``offset`` to the vector
+    of ``Re(z_j z_k)`` (``products="real"``), ``Im(z_j z_k)`` (``"imag"``),
+    ``Re(z_j conj(z_k))`` (``"real_conj"``) or ``|z_j| |z_k|`` (``"abs"``). A PH curve and its
+    parametric speed are of this form in their complex preimage points (S0.2-S0.4).
+    :meth:`vector` computes that vector in Python, as js/drag.js does in the browser.
     """
 
     target: str
     column: str
     matrix: object
-    input: str = "y"
+    input: object = "y"  # a column; with products, the pair (real part column, imaginary part column)
     weights: str | None = None
     offset: object = None  # a constant vector added (polynomial maps only)
+    products: str | None = None  # None, "real", "imag", "real_conj" or "abs"
+
+    PRODUCTS = ("real", "imag", "real_conj", "abs")
 
     def __post_init__(self):
         if self.offset is not None and self.weights is not None:
             raise ValueError(f"map of {self.target!r}.{self.column}: a rational LinearMap takes no offset")
+        if self.products is not None:
+            if self.products not in self.PRODUCTS:
+                raise ValueError(f"map of {self.target!r}.{self.column}: products must be one of "
+                                 f"{self.PRODUCTS}, got {self.products!r}")
+            if self.weights is not None:
+                raise ValueError(f"map of {self.target!r}.{self.column}: a map of products takes no weights")
+            if isinstance(self.input, str) or len(tuple(self.input)) != 2:
+                raise ValueError(f"map of {self.target!r}.{self.column}: with products, input must be the "
+                                 f"pair (real part column, imaginary part column); got {self.input!r}")
+            self.input = tuple(self.input)
+        elif not isinstance(self.input, str):
+            raise ValueError(f"map of {self.target!r}.{self.column}: input must be a column name, "
+                             f"got {self.input!r}")
+
+    def vector(self, data) -> np.ndarray:
+        """The vector the matrix multiplies, from the points' columns ``data`` (no weights):
+        the input column, or the products of the complex points in pairs j <= k."""
+        if self.products is None:
+            return np.asarray(data[self.input], dtype=float)
+        z = np.asarray(data[self.input[0]], dtype=float) + 1j * np.asarray(data[self.input[1]], dtype=float)
+        j, k = np.triu_indices(len(z))
+        if self.products == "real":
+            return (z[j] * z[k]).real
+        if self.products == "imag":
+            return (z[j] * z[k]).imag
+        if self.products == "real_conj":
+            return (z[j] * np.conj(z[k])).real
+        return np.abs(z[j]) * np.abs(z[k])
 
 
 @dataclass

@@ -950,3 +950,76 @@ def test_live_chapter7_and_8_figures_in_jupyterlab():
              10, arg=[f"{fid8}/readout/readout", html.escape(text, quote=False)])
 
     _in_jupyterlab(CONV_PAGE, scenario8)
+
+
+PH_PAGE = "ph-curves.md"
+PH_CUBIC_FIGURE = "S0.2-ph-cubic"
+PH_HERMITE_FIGURE = "S0.6-hermite"
+
+# true once entry `i` of the named source's (x, y) differs from `xy0` in every document holding
+# it (a PH curve starts at p0 = 0 whatever moves, so entry 0 does not tell)
+_MOVED_AT_JS = """
+([name, i, xy0]) => { const d = window.Bokeh.documents.map(doc => doc.get_model_by_name(name))
+                      .filter(m => m);
+                      return d.length > 0 && d.every(m => m.data.x[i] !== xy0[0] || m.data.y[i] !== xy0[1]); }
+"""
+
+
+@pytest.mark.browser
+def test_live_ph_hermite_slider_and_preimage_drag_in_jupyterlab():
+    """The PH chapter live (S0.2, S0.6). (1) The angle slider of r'(0) of the Hermite figure
+    one step right (45° to 50°, a value the static page has no frame for): the kernel's
+    ``compute`` must put cagd's good PH quintic for 50° into the browser. (2) A preimage point
+    of the PH cubic dragged with the mouse: the browser multiplies the dragged points in pairs
+    (LinearMap products, js/drag.js) and the curve must be cagd's PH cubic of the new preimage."""
+    from cagd import bernstein, ph
+    from cagd.plot.figures import ph_curves
+
+    good_source = f"{PH_HERMITE_FIGURE}/good"
+    curve_source, points_source = f"{PH_CUBIC_FIGURE}/curve", f"{PH_CUBIC_FIGURE}/points"
+
+    def good_at(theta0, theta1=-45.0):
+        p0, p1, d0, d1 = ph_curves._hermite_data(theta0, theta1)
+        return bernstein.evaluate(ph.good_hermite_quintic(p0, p1, d0, d1).points, ph_curves.T_FRAMES)
+
+    def scenario(page, wait, remaining):
+        wait(f"the widgets render and BokehJS holds {good_source!r} and {curve_source!r}",
+             "(names) => !!document.querySelector('.widget-slider') && !!window.Bokeh"
+             " && !!window.Bokeh.documents"
+             " && names.every(n => window.Bokeh.documents.some(d => d.get_model_by_name(n) !== null))",
+             60, arg=[good_source, curve_source], polling=250)
+        start = page.evaluate(_SOURCE_JS, good_source)
+        assert len(start) == 1, f"{len(start)} Bokeh documents hold {good_source!r}"
+        np.testing.assert_allclose(_xy(start[0]), good_at(45.0), rtol=0, atol=1e-12)
+
+        # (1) the slider: 45° -> 50°, recomputed by the kernel
+        _step_right(page, wait, remaining, PH_HERMITE_FIGURE, "angle of r′(0)", 45.0, _readout_near(50.0))
+        wait(f"the kernel's observer updates {good_source!r}", _MOVED_AT_JS, 30,
+             arg=[good_source, 30, [start[0]["x"][30], start[0]["y"][30]]], polling=100)
+        page.wait_for_timeout(300)
+        moved = page.evaluate(_SOURCE_JS, good_source)
+        np.testing.assert_allclose(_xy(moved[0]), good_at(50.0), rtol=0, atol=1e-12)
+
+        # (2) drag preimage point w1 of the PH cubic
+        plot = f"{PH_CUBIC_FIGURE}/drag-plot"
+        before = page.evaluate(_SOURCE_JS, curve_source)
+        page.evaluate(_SCROLL_TO_PLOT_JS, plot)
+        xy = _settled_point_xy(page, plot, points_source, 1)
+        page.mouse.move(*xy)
+        page.mouse.down()
+        page.mouse.move(xy[0] + 2, xy[1] + BOKEH_MOVE_PX)  # off at once (see BOKEH_MOVE_PX)
+        page.mouse.move(xy[0] + 4, xy[1] + 20, steps=2)
+        page.mouse.move(xy[0] + 8, xy[1] + 45, steps=4)
+        page.mouse.up()
+        last = len(before[0]["x"]) - 1
+        wait(f"{curve_source!r} follows the drag", _MOVED_AT_JS, 30,
+             arg=[curve_source, last, [before[0]["x"][last], before[0]["y"][last]]], polling=100)
+        page.wait_for_timeout(500)  # the last of the drag's updates settles
+        points = page.evaluate(_SOURCE_JS, points_source)
+        w = _xy(points[0])
+        assert not np.allclose(w, ph_curves.CUBIC_W), "the drag did not move a preimage point"
+        np.testing.assert_allclose(w[0], ph_curves.CUBIC_W[0], rtol=0, atol=0)
+        after = page.evaluate(_SOURCE_JS, curve_source)
+        np.testing.assert_allclose(_xy(after[0]), ph.evaluate(w, ph_curves.T), rtol=1e-12, atol=1e-12)
+
+    _in_jupyterlab(PH_PAGE, scenario)

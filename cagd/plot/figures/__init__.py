@@ -5,12 +5,12 @@ shows ``figures.<builder>()``. Importing a module registers its builders under t
 ids (:data:`cagd.plot.REGISTRY`) without building any figure.
 """
 
-from . import bernstein, bezier_curves, rational_curves, triangle_bernstein, triangle_convexity, triangle_positivity, triangular_patches
+from . import bernstein, bezier_curves, ph_curves, rational_curves, triangle_bernstein, triangle_convexity, triangle_positivity, triangular_patches
 
 #: page of the book (book/<page>.md) -> its module of figures
-PAGES = {"bernstein": bernstein, "bezier-curves": bezier_curves, "rational-curves": rational_curves,
+PAGES = {"bernstein": bernstein, "bezier-curves": bezier_curves, "rational-curves": rational_curves, "ph-curves": ph_curves,
          "triangular-patches": triangular_patches, "triangle-bernstein": triangle_bernstein,
          "triangle-positivity": triangle_positivity, "triangle-convexity": triangle_convexity}
 
-__all__ = ["PAGES", "bernstein", "bezier_curves", "rational_curves", "triangle_bernstein", "triangle_convexity", "triangle_positivity",
+__all__ = ["PAGES", "bernstein", "bezier_curves", "ph_curves", "rational_curves", "triangle_bernstein", "triangle_convexity", "triangle_positivity",
            "triangular_patches"]

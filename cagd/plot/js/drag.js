@@ -3,7 +3,10 @@
 // where M is the cagd matrix of the current frame of the controls and v, w are columns of
 // the points. The same code runs in the static page and in JupyterLab (where Python sends
 // the matrices of the current control values as a single frame).
-// args: points, pinned {column: values}, maps [[target, column, set, input, weights]],
+// With products ("real", "imag", "real_conj", "abs"), input is a pair of columns read as complex
+// points z_j = x_j + i y_j, and v is Re(z_j z_k), Im(z_j z_k), Re(z_j conj z_k) or |z_j||z_k|
+// for j <= k in the order (0,0), (0,1), ..., (0,n), (1,1), ... (LinearMap.vector in Python).
+// args: points, pinned {column: values}, maps [[target, column, set, input, weights, products]],
 //       matrix_sets [[[flat matrix, rows, cols, offset], ...per frame]], controls, grids
 const data = points.data;
 let moved = false;
@@ -15,10 +18,23 @@ for (const [col, fixed] of (pinned instanceof Map ? pinned : Object.entries(pinn
 }
 const k = frame_index(controls, grids);
 const updates = new Map();
-for (const [target, column, set, input, weights] of maps) {
+function products_of(kind, re, im) {
+  const v = [];
+  for (let j = 0; j < re.length; j++) {
+    for (let l = j; l < re.length; l++) {
+      if (kind === "real") v.push(re[j] * re[l] - im[j] * im[l]);
+      else if (kind === "imag") v.push(re[j] * im[l] + im[j] * re[l]);
+      else if (kind === "real_conj") v.push(re[j] * re[l] + im[j] * im[l]);
+      else v.push(Math.hypot(re[j], im[j]) * Math.hypot(re[l], im[l]));
+    }
+  }
+  return v;
+}
+for (const [target, column, set, input, weights, products] of maps) {
   const matrices = matrix_sets[set];
   const [matrix, rows, cols, offset] = matrices[matrices.length > 1 ? k : 0];
-  const v = data[input], w = weights === null ? null : data[weights];
+  const v = products ? products_of(products, data[input[0]], data[input[1]]) : data[input];
+  const w = weights === null ? null : data[weights];
   const out = new Float64Array(rows);
   for (let r = 0; r < rows; r++) {
     let num = 0, den = 0;
