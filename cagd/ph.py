@@ -80,6 +80,8 @@ def preimage_pairs(w, name: str = "w") -> np.ndarray:
     ``w`` is a complex array ``(m+1,)`` or real pairs ``(m+1, 2)`` (Fractions kept exactly).
     """
     if isinstance(w, (list, tuple)) and any(isinstance(z, (complex, np.complexfloating)) for z in w):
+        if _validate._has_bool(w):  # complex() would read True as 1
+            raise TypeError(f"{name} must contain numbers, got booleans")
         w = np.asarray(w, dtype=complex)
     if isinstance(w, np.ndarray) and w.dtype.kind == "c":
         if w.ndim != 1:
@@ -116,6 +118,27 @@ def _parts(w: np.ndarray):
     return w[:, 0], w[:, 1]
 
 
+def _in_range(names: str, compute):
+    """``compute()``, its float overflow refused by the names of *this* function's inputs.
+
+    Overflow inside a helper (a Bernstein product, say) would name the helper's arguments;
+    the reader called with ``names``, so the message names those.
+    """
+    try:
+        return _validate.finite_result(names, compute)
+    except ValueError as error:
+        if "overflow" in str(error) and not str(error).startswith(names + ":"):
+            raise ValueError(f"{names}: the result overflows the float range "
+                             "(values beyond about 1.8e308)") from None
+        raise
+
+
+def _scaled(w: np.ndarray):
+    """``(w / s, s)`` with s a power of two and max |w / s| in [1, 2): exact, no overflow in squares."""
+    s = _validate.power_of_two_scale(w.astype(float))
+    return w.astype(float) / s, s
+
+
 # ---------------------------------------------------------------------------------------------
 # S0.1-S0.3: hodograph, control points, speed
 # ---------------------------------------------------------------------------------------------
@@ -129,8 +152,12 @@ def hodograph(w) -> np.ndarray:
     """
     w = preimage_pairs(w)
     u, v = _parts(w)
-    uu, vv, uv = bernstein.multiply(u, u), bernstein.multiply(v, v), bernstein.multiply(u, v)
-    return np.column_stack([uu - vv, uv + uv])
+
+    def compute():
+        uu, vv, uv = bernstein.multiply(u, u), bernstein.multiply(v, v), bernstein.multiply(u, v)
+        return np.column_stack([uu - vv, uv + uv])
+
+    return _in_range("w", compute)
 
 
 def control_points(w, p0=None) -> np.ndarray:
@@ -144,21 +171,26 @@ def control_points(w, p0=None) -> np.ndarray:
     n = h.shape[0]  # the curve's degree 2m + 1
     step = Fraction(1, n) if _is_exact(h) or _is_exact(start) else 1.0 / n
     points = np.empty((n + 1, 2), dtype=object if _is_exact(h) or _is_exact(start) else float)
-    points[0] = start
-    for k in range(n):
-        points[k + 1] = points[k] + step * h[k]
-    return points
+
+    def compute():
+        points[0] = start
+        for k in range(n):
+            points[k + 1] = points[k] + step * h[k]
+        return points
+
+    return _in_range("w" if p0 is None else "w and p0", compute)
 
 
 def evaluate(w, t, p0=None) -> np.ndarray:
     """Points r(t) of the PH curve, shape ``t.shape + (2,)``."""
-    return bernstein.evaluate(control_points(w, p0), _validate.parameters(t, "t"))
+    points, t = control_points(w, p0), _validate.parameters(t, "t")
+    return _in_range("w, t and p0", lambda: bernstein.evaluate(points, t))
 
 
 def speed(w) -> np.ndarray:
     """Bernstein coefficients ``(2m+1,)`` of the parametric speed σ = |w|² = u² + v² (S0.4)."""
     u, v = _parts(preimage_pairs(w))
-    return bernstein.multiply(u, u) + bernstein.multiply(v, v)
+    return _in_range("w", lambda: bernstein.multiply(u, u) + bernstein.multiply(v, v))
 
 
 def arc_length_polynomial(w) -> np.ndarray:
@@ -171,14 +203,19 @@ def arc_length_polynomial(w) -> np.ndarray:
     step = Fraction(1, n) if _is_exact(sigma) else 1.0 / n
     out = np.empty(n + 1, dtype=sigma.dtype)
     out[0] = 0 * sigma[0]
-    for k in range(n):
-        out[k + 1] = out[k] + step * sigma[k]
-    return out
+
+    def compute():
+        for k in range(n):
+            out[k + 1] = out[k] + step * sigma[k]
+        return out
+
+    return _in_range("w", compute)
 
 
 def arc_length(w, t) -> np.ndarray:
     """The exact arc length s(t) from r(0) to r(t) (negative for t < 0)."""
-    return bernstein.evaluate(arc_length_polynomial(w), _validate.parameters(t, "t"))
+    coef, t = arc_length_polynomial(w), _validate.parameters(t, "t")
+    return _in_range("w and t", lambda: bernstein.evaluate(coef, t))
 
 
 def length(w):
@@ -242,12 +279,12 @@ def _nonzero_speed(sigma, t, what: str):
 
 def unit_tangent(w, t) -> np.ndarray:
     """The unit tangent r'/σ = (u² − v², 2uv)/(u² + v²), shape ``t.shape + (2,)``."""
-    w = preimage_pairs(w)
+    w, _ = _scaled(preimage_pairs(w))  # the tangent does not change when w is scaled
     t = _validate.parameters(t, "t")
-    u, v, _, _ = _w_values(w, t)
+    u, v, _, _ = _in_range("w and t", lambda: _w_values(w, t))
     sigma = u * u + v * v
     _nonzero_speed(sigma, t, "tangent")
-    return np.stack([(u * u - v * v) / sigma, 2 * u * v / sigma], axis=-1)
+    return _in_range("w and t", lambda: np.stack([(u * u - v * v) / sigma, 2 * u * v / sigma], axis=-1))
 
 
 def unit_normal(w, t) -> np.ndarray:
@@ -258,12 +295,12 @@ def unit_normal(w, t) -> np.ndarray:
 
 def curvature(w, t) -> np.ndarray:
     """Signed curvature κ = (x'y'' − y'x'')/σ³ = 2(u v' − v u')/σ² (r'' = 2 w w')."""
-    w = preimage_pairs(w)
+    w, scale = _scaled(preimage_pairs(w))  # κ of w is κ of w / s divided by s²
     t = _validate.parameters(t, "t")
-    u, v, du, dv = _w_values(w, t)
+    u, v, du, dv = _in_range("w and t", lambda: _w_values(w, t))
     sigma = u * u + v * v
     _nonzero_speed(sigma, t, "curvature")
-    return 2 * (u * dv - v * du) / sigma**2
+    return _in_range("w and t", lambda: 2 * (u * dv - v * du) / sigma**2 / scale / scale)
 
 
 def tangent_angle(w, t) -> np.ndarray:
@@ -273,12 +310,12 @@ def tangent_angle(w, t) -> np.ndarray:
     unwrapped on the given t together with a grid of 4001 points over [min t, max t], fine
     enough that consecutive samples never differ by π. ``ValueError`` if w vanishes there.
     """
-    w = preimage_pairs(w).astype(float)
+    w, _ = _scaled(preimage_pairs(w))
     t = _validate.parameters(t, "t")
     if t.ndim != 1 or t.size == 0:
         raise ValueError(f"t must be a 1-D array of parameters; got shape {t.shape}")
     grid = np.union1d(t, np.linspace(t.min(), t.max(), 4001))
-    z = bernstein.evaluate(w, grid)
+    z = _in_range("w and t", lambda: bernstein.evaluate(w, grid))
     _nonzero_speed(z[:, 0] ** 2 + z[:, 1] ** 2, grid, "tangent angle")
     theta = 2 * np.unwrap(np.arctan2(z[:, 1], z[:, 0]))
     return theta[np.searchsorted(grid, t)]
@@ -314,18 +351,23 @@ def offset(w, d, p0=(0.0, 0.0)) -> rational.RationalCurve:
     """
     w = preimage_pairs(w).astype(float)
     d = _validate.real_number(d, "d")
-    zeros = _sigma_zeros(w)
+    start = _point(p0, "p0").astype(float)
+    zeros = _sigma_zeros(_scaled(w)[0])
     if zeros:
         raise ValueError(f"w vanishes at t = {zeros[0]!r}: the curve has a cusp there and its offset "
                          "is not defined (the normal jumps)")
     m = w.shape[0] - 1
-    r = control_points(w, _point(p0, "p0").astype(float))  # degree 2m + 1
-    sigma = speed(w)  # degree 2m
-    h = hodograph(w)  # degree 2m
-    normal = np.column_stack([h[:, 1], -h[:, 0]])
-    numerator = bernstein.multiply(sigma, r) + d * bernstein.elevate(normal, 2 * m + 1)
-    denominator = bernstein.elevate(sigma, 2 * m + 1)
-    hom = np.column_stack([numerator, denominator])
+
+    def homogeneous():
+        r = control_points(w, start)  # degree 2m + 1
+        sigma = speed(w)  # degree 2m
+        h = hodograph(w)  # degree 2m
+        normal = np.column_stack([h[:, 1], -h[:, 0]])
+        numerator = bernstein.multiply(sigma, r) + d * bernstein.elevate(normal, 2 * m + 1)
+        denominator = bernstein.elevate(sigma, 2 * m + 1)
+        return np.column_stack([numerator, denominator])
+
+    hom = _in_range("w, d and p0", homogeneous)
     for _ in range(400):
         if np.all(hom[:, -1] > 0):
             return rational.RationalCurve(hom)
@@ -347,11 +389,14 @@ def offset_cusps(w, d) -> np.ndarray:
     u, v = _parts(w)
     if w.shape[0] == 1:
         return np.zeros(0)  # a straight line: κ = 0
-    du, dv = bernstein.derivative(u), bernstein.derivative(v)
-    q = bernstein.multiply(u, dv) - bernstein.multiply(v, du)  # degree 2m - 1
-    sigma = speed(w)
-    s2 = bernstein.multiply(sigma, sigma)  # degree 4m
-    f = s2 + 2 * d * bernstein.elevate(q, s2.shape[0] - q.shape[0])
+    def polynomial():
+        du, dv = bernstein.derivative(u), bernstein.derivative(v)
+        q = bernstein.multiply(u, dv) - bernstein.multiply(v, du)  # degree 2m - 1
+        sigma = speed(w)
+        s2 = bernstein.multiply(sigma, sigma)  # degree 4m
+        return s2 + 2 * d * bernstein.elevate(q, s2.shape[0] - q.shape[0])
+
+    f = _in_range("w and d", polynomial)
     power = bernstein.to_power(f)
     roots = np.roots(np.trim_zeros(power[::-1], "f"))
     scale = np.abs(power).max()
@@ -433,7 +478,7 @@ def tschirnhausen(s) -> np.ndarray:
     Its hodograph (s² − 1, 2s) = (s + i)²: it is the PH cubic of the preimage s + i.
     """
     s = _validate.parameters(s, "s")
-    return np.stack([s**3 / 3 - s, s * s], axis=-1)
+    return _in_range("s", lambda: np.stack([s**3 / 3 - s, s * s], axis=-1))
 
 
 @dataclass(frozen=True)
@@ -469,11 +514,16 @@ def tschirnhausen_form(w, p0=(0.0, 0.0)) -> TschirnhausenForm:
                          "a straight line, not similar to Tschirnhausen's cubic")
     ratio = a / b
     alpha, beta = ratio.real, ratio.imag
-    c = b * b * beta**3
     start = _complex(p0, "p0")
-    T0 = tschirnhausen(alpha / beta)
-    q = start - c * complex(T0[0], T0[1])
-    return TschirnhausenForm(q, c, float(alpha), float(beta))
+
+    def form():
+        c = b * b * beta**3
+        T0 = np.stack([(alpha / beta) ** 3 / 3 - alpha / beta, (alpha / beta) ** 2])
+        q = start - c * complex(T0[0], T0[1])
+        return np.array([q.real, q.imag, c.real, c.imag])
+
+    q_re, q_im, c_re, c_im = _in_range("w and p0", form)
+    return TschirnhausenForm(complex(q_re, q_im), complex(c_re, c_im), float(alpha), float(beta))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -506,7 +556,7 @@ def rotation_index(w) -> float:
     monotone, so the integral is the sum of |θ(b) − θ(a)| over those pieces (θ unwrapped on
     a fine grid inside each piece). ``ValueError`` if w vanishes on [0, 1].
     """
-    w = preimage_pairs(w).astype(float)
+    w, _ = _scaled(preimage_pairs(w))  # the tangent angle does not change when w is scaled
     if _sigma_zeros(w):
         raise ValueError("w vanishes on [0, 1]: the curve has a cusp, its tangent angle jumps")
     breaks = _turning_breaks(w)
@@ -524,7 +574,7 @@ _GAUSS_NODES, _GAUSS_WEIGHTS = np.polynomial.legendre.leggauss(48)
 
 def bending_energy(w) -> float:
     """The bending energy ∫ κ² ds = ∫_0^1 4 (u v' − v u')² / σ³ dt (Gauss–Legendre, S0.6)."""
-    w = preimage_pairs(w).astype(float)
+    w, scale = _scaled(preimage_pairs(w))  # E of w is E of w / s divided by s²
     if _sigma_zeros(w):
         raise ValueError("w vanishes on [0, 1]: the curvature is unbounded and the energy infinite")
     pieces = np.linspace(0, 1, 17)
@@ -533,7 +583,7 @@ def bending_energy(w) -> float:
         t = (a + b) / 2 + (b - a) / 2 * _GAUSS_NODES
         u, v, du, dv = _w_values(w, t)
         total += (b - a) / 2 * float(np.sum(_GAUSS_WEIGHTS * 4 * (u * dv - v * du) ** 2 / (u * u + v * v) ** 3))
-    return total
+    return _in_range("w", lambda: np.float64(total / scale / scale)).item()
 
 
 @dataclass(frozen=True)
@@ -578,13 +628,15 @@ def hermite_quintics(p0, p1, d0, d1) -> list[HermiteQuintic]:
     p0, p1, d0, d1 = _hermite_data(p0, p1, d0, d1)
     out = []
     w0 = np.sqrt(d0)
+    names = "p0, p1, d0 and d1"
     for w2_sign in (1, -1):
         w2 = w2_sign * np.sqrt(d1)
-        root = np.sqrt(120 * (p1 - p0) - 15 * (w0 * w0 + w2 * w2) + 10 * w0 * w2)
+        root = _in_range(names, lambda: np.sqrt(np.complex128(120 * (p1 - p0) - 15 * (w0 * w0 + w2 * w2)
+                                                                 + 10 * w0 * w2)))
         for root_sign in (1, -1):
             w1 = -0.75 * (w0 + w2) + root_sign * root / 4
             pairs = np.array([[z.real, z.imag] for z in (w0, w1, w2)])
-            points = control_points(pairs, (p0.real, p0.imag))
+            points = _in_range(names, lambda: control_points(pairs, (p0.real, p0.imag)))
             if _sigma_zeros(pairs):  # w passes through 0: a cusp, unbounded curvature
                 index, energy = math.inf, math.inf
             else:

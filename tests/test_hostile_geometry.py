@@ -1,4 +1,5 @@
-"""Hostile input for every public function of cagd.curves, cagd.planar, cagd.splines, cagd.circle.
+"""Hostile input for every public function of cagd.curves, cagd.planar, cagd.splines, cagd.circle
+and cagd.ph.
 
 For each argument of each function (the table :data:`ARGUMENTS`) a list of bad values of its
 kind (control points, a real number, a positive number, a tolerance, a count, a flag, an array
@@ -7,6 +8,8 @@ with the argument's name. Then: copies scaled to coordinates near 1e+-200 give t
 the unscaled input and values that scale as they should; requests for huge results meet a
 ``ValueError`` before anything is allocated; results that overflow the float range are refused
 by name; and no result shares memory with an input (float and Fraction input, trivial cases).
+For the PH curves (S0): data with no answer (zero end derivatives, a preimage through 0, a
+polygon of the wrong size or not PH) are refused by name and with the reason.
 
 References are independent of the code under test: closed forms (written out here), exact
 Fraction arithmetic, or the unscaled call (the scaled one must agree with it).
@@ -507,6 +510,19 @@ def test_singular_point_and_self_intersection_agree():
         (lambda: circle.radial_error_closed_form(1e200), "lam"),
         (lambda: circle.max_radial_error(1e200), "lam"),
         (lambda: circle.radial_error_coefficients(1e200), "lam"),
+        (lambda: ph.hodograph(1e200 * PH_W), "w"),  # S0: w² of w near 1e200
+        (lambda: ph.control_points(1e200 * PH_W), "w"),
+        (lambda: ph.control_points(1e154 * PH_W, (1.7e308, 0.0)), "w and p0"),
+        (lambda: ph.speed([[1e200, 0.0], [0.0, 1e200]]), "w"),
+        (lambda: ph.length(1e200 * PH_W), "w"),
+        (lambda: ph.arc_length_polynomial(1e155 * PH_W), "w"),
+        (lambda: ph.evaluate(PH_W, 1e120), "w, t and p0"),
+        (lambda: ph.arc_length(PH_W, 1e120), "w and t"),
+        (lambda: ph.offset(1e200 * PH_W, 0.1), "w, d and p0"),
+        (lambda: ph.offset_cusps(1e100 * PH_W, 1e300), "w and d"),
+        (lambda: ph.tschirnhausen(1e120), "s"),
+        (lambda: ph.tschirnhausen_form([[1e200, 0.0], [1e200, 1e200]]), "w and p0"),
+        (lambda: ph.hermite_quintics(0, 1e308, 1e308, 1e308), "p0, p1, d0 and d1"),
     ],
 )
 def test_results_beyond_the_float_range_are_refused(call, names):
@@ -555,6 +571,11 @@ ALIAS_CALLS = [
     ("cr_next_points n", lambda P: splines.cr_next_points(P, 1, 1, P.shape[0] - 1)),
     ("parametric_continuity", lambda P: splines.parametric_continuity([P, P], [0, 1, 2], 1)),
     ("evaluate_spline", lambda P: splines.evaluate_spline([P], [0, 1], [0.0, 1.0])),
+    ("ph.preimage_pairs", ph.preimage_pairs),  # S0: P read as a preimage (rows (a_k, b_k))
+    ("ph.hodograph", ph.hodograph),
+    ("ph.control_points", ph.control_points),
+    ("ph.speed", ph.speed),
+    ("ph.arc_length_polynomial", ph.arc_length_polynomial),
 ]
 
 
@@ -582,3 +603,99 @@ def test_no_result_shares_memory_with_a_one_point_input():
             assert not np.shares_memory(call(points), points)
         segments = [points, points]
         assert not np.shares_memory(splines.evaluate_spline(segments, [0, 1, 2], 1.0), points)
+
+
+# ---------------------------------------------------------------------------------------------
+# PH curves (S0): data with no answer, and scale
+# ---------------------------------------------------------------------------------------------
+
+ZERO_DERIVATIVES = [0, 0.0, 0j, -0.0 + 0j, (0.0, 0.0), [0.0, -0.0], (F(0), F(0)), np.zeros(2)]
+HERMITE = dict(p0=(0.0, 0.0), p1=(1.0, 0.0), d0=(1.0, 1.0), d1=(1.0, -1.0))
+
+
+@pytest.mark.parametrize("func", [ph.hermite_quintics, ph.good_hermite_quintic], ids=lambda f: f.__name__)
+@pytest.mark.parametrize("end", ["d0", "d1"])
+@pytest.mark.parametrize("zero", ZERO_DERIVATIVES, ids=repr)
+def test_S0_6_zero_end_derivatives_are_refused_by_name(func, end, zero):
+    # r'(0) = w0² = 0 (or r'(1) = w2² = 0): w vanishes at an end, a cusp; no regular interpolant
+    with pytest.raises(ValueError, match=rf"^{end} must be a non-zero end derivative: r'\({end[1]}\) = w² = 0"):
+        func(**dict(HERMITE, **{end: zero}))
+
+
+@pytest.mark.parametrize("end", ["p0", "p1", "d0", "d1"])
+@pytest.mark.parametrize("bad, error", [
+    (complex(NAN, 0.0), ValueError), (complex(0.0, INF), ValueError), ([1.0, 2.0, 3.0], ValueError),
+    ([[1.0, 2.0]], ValueError), (np.array([1 + 1j, 2]), TypeError), ("1+2j", TypeError),
+], ids=["nan", "inf", "3d", "2x1", "complex array", "string"])
+def test_S0_6_bad_end_data_are_refused_by_name(end, bad, error):
+    with pytest.raises(error, match=rf"^{end} "):
+        ph.hermite_quintics(**dict(HERMITE, **{end: bad}))
+
+
+THROUGH_ZERO = [  # preimages with w(t) = 0 for some t in [0, 1]: a cusp of r
+    [[1.0, 0.0], [-1.0, 0.0]],  # w(1/2) = 0
+    [[0.0, 0.0], [1.0, 1.0]],  # w(0) = 0
+    [[2.0, 1.0], [0.0, 0.0]],  # w(1) = 0
+    [[0.0, 0.0], [0.0, 0.0]],  # w = 0: a point
+    [[1.0, 1.0], [-1.0, -1.0], [1.0, 1.0]],  # a quintic: w(1/2) = 0 (double)
+]
+
+
+@pytest.mark.parametrize("w", THROUGH_ZERO, ids=lambda w: str(w))
+@pytest.mark.parametrize("call", [
+    lambda w: ph.offset(w, 0.1), ph.rotation_index, ph.bending_energy,
+    lambda w: ph.tangent_angle(w, np.linspace(0, 1, 5)),
+], ids=["offset", "rotation_index", "bending_energy", "tangent_angle"])
+def test_S0_a_preimage_through_zero_is_refused_where_a_tangent_is_needed(w, call):
+    with pytest.raises(ValueError, match=r"^w vanishes"):
+        call(w)
+
+
+@pytest.mark.parametrize("call", [ph.unit_tangent, ph.unit_normal, ph.curvature], ids=lambda f: f.__name__)
+def test_S0_tangent_normal_and_curvature_refuse_a_zero_of_w_by_its_parameter(call):
+    with pytest.raises(ValueError, match=r"^w vanishes at t = 0\.5: the curve stops there"):
+        call([[1.0, 0.0], [-1.0, 0.0]], [0.25, 0.5])
+    call([[1.0, 0.0], [-1.0, 0.0]], [0.25, 0.75])  # elsewhere it is a regular straight line
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda: ph.tschirnhausen_form(PH_W), r"^w must be the preimage of a cubic \(2 control points\); got 3"),
+    (lambda: ph.tschirnhausen_form([[1.0, 0.0], [3.0, 0.0]]), r"^w: w0 and w1 are real multiples"),
+    (lambda: ph.tschirnhausen_form([[1.0, 1.0], [1.0, 1.0]]), r"^w: w0 and w1 are real multiples"),
+    (lambda: ph.cubic_preimage(np.zeros((5, 2))), r"^points must be the 4 control points of a cubic"),
+    (lambda: ph.cubic_polygon_conditions(np.zeros((3, 2))), r"^points must be the 4 control points"),
+    (lambda: ph.is_ph_cubic(np.zeros((4, 3))), r"^points must be points in the plane"),
+    (lambda: ph.cubic_preimage(ARCH), r"^points are not the control polygon of a PH cubic: L2 = "),
+    (lambda: ph.hodograph(np.ones((2, 2), dtype=complex)), r"^w must be complex control points of shape \(m\+1,\)"),
+    (lambda: ph.hodograph(np.ones((2, 3))), r"^w must be points in the plane"),
+    (lambda: ph.hodograph([1j, complex(NAN, 1.0)]), r"^w must be finite"),
+    (lambda: ph.hodograph(np.zeros(0, dtype=complex)), r"^w must hold at least one control point"),
+    (lambda: ph.parameter_at_length(PH_W, [0.1, 2.0]), r"^s must lie in \[0, length\]"),
+    (lambda: ph.parameter_at_length(PH_W, -1e-3), r"^s must lie in \[0, length\]"),
+    (lambda: ph.quadrature_length(ARCH, 0), r"^nodes must be at least 1"),
+    (lambda: ph.tangent_angle(PH_W, [[0.5]]), r"^t must be a 1-D array of parameters"),
+])
+def test_S0_data_of_the_wrong_kind_are_refused_with_the_reason(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_S0_booleans_among_complex_points_are_refused():
+    with pytest.raises(TypeError, match=r"^w must contain numbers, got booleans"):
+        ph.hodograph([True, 1j])
+    with pytest.raises(TypeError, match=r"^p0 "):
+        ph.control_points([1j, 1.0], np.bool_(True))
+
+
+@pytest.mark.parametrize("s", [2.0**300, 2.0**-300, 1e150, 3e-140], ids=lambda s: f"{s:.0e}")
+def test_S0_scale_free_answers_do_not_depend_on_the_scale_of_w(s):
+    # scaling w by s scales r' = w² by s², so the tangent, normal, angle and rotation index stay,
+    # the curvature scales by 1/s² and the bending energy ∫κ² ds = ∫κ² σ dt by 1/s² too
+    t = np.linspace(0.0, 1.0, 7)
+    big = s * PH_W
+    np.testing.assert_allclose(ph.unit_tangent(big, t), ph.unit_tangent(PH_W, t), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(ph.unit_normal(big, t), ph.unit_normal(PH_W, t), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(ph.tangent_angle(big, t), ph.tangent_angle(PH_W, t), rtol=1e-12, atol=1e-15)
+    assert math.isclose(ph.rotation_index(big), ph.rotation_index(PH_W), rel_tol=1e-12)
+    np.testing.assert_allclose(ph.curvature(big, t) * s * s, ph.curvature(PH_W, t), rtol=1e-12)
+    assert math.isclose(ph.bending_energy(big) * s * s, ph.bending_energy(PH_W), rel_tol=1e-12)
