@@ -20,7 +20,7 @@ from ..figure import Figure, LinearMap, Slider, register
 T = parts.T
 #: fewer samples where a figure holds many frames of several curves (page weight)
 T_FRAMES = np.linspace(0.0, 1.0, 61)
-CUBIC_W = np.array([[1.5, 0.0], [0.9, 1.2]])  # w0 = 1.5, w1 = 0.9 + 1.2i
+CUBIC_W = np.array([[1.5, 0.0], [0.6, 1.0]])  # w0 = 1.5, w1 = 0.6 + i: legs 0.75, 0.58, 0.45
 QUINTIC_W = np.array([[1.5, -0.5], [1.3, 0.8], [0.4, 1.4]])
 SPEED_W = 1.4 * np.array([[1.2, -0.3], [0.2, 0.3], [0.9, 0.6]])  # an uneven speed: s(t) far from L t
 ORDINARY = np.array([[0.0, 0.0], [0.15, 0.55], [0.9, 0.6], [1.0, 0.0]])  # not a PH cubic
@@ -195,7 +195,7 @@ def arc_length_figure(fraction: float = 0.5):
                  alt="Left: a PH quintic with a moving point, ten filled dots at equal arc length and "
                      "eleven hollow dots at equal parameter steps. Right: the arc length s(t) and the "
                      "speed sigma(t) against t, with the current point marked on s(t).")
-    p = parts.xy_plot("walking at exact arc length", (-0.2, 1.6), (-0.5, 1.3), equal_aspect=True)
+    p = parts.xy_plot("walking at exact arc length", (-0.1, 1.1), (-0.45, 0.75), equal_aspect=True)
     p.line(curve[:, 0], curve[:, 1], color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="r(t)")
     p.scatter(even[:, 0], even[:, 1], color=style.CURVE, size=8, legend_label="equal arc length")
     p.scatter(uniform[:, 0], uniform[:, 1], color=style.FADED_DARK, fill_color="white", size=8,
@@ -203,7 +203,8 @@ def arc_length_figure(fraction: float = 0.5):
     p.scatter("x", "y", source=fig.source("point"), color=style.SECOND, size=14, marker="diamond",
               legend_label="r(t(s))")
     style.legend_below(p, ncols=2)
-    g = style.new_plot("s(t) = ∫σ and σ(t)", x_range=(-0.02, 1.02), y_range=(0, 1.8), x_label="t")
+    top = 1.05 * max(total, float(bernstein.evaluate(sigma, T).max()))  # σ and s both in view
+    g = style.new_plot("s(t) = ∫σ and σ(t)", x_range=(-0.02, 1.02), y_range=(0, top), x_label="t")
     g.line(T, ph.arc_length(w, T), color=style.CURVE, line_width=2, legend_label="s(t)")
     g.line(T, bernstein.evaluate(sigma, T), color=style.SECOND, line_width=2, line_dash="dashed",
            legend_label="σ(t)")
@@ -270,9 +271,9 @@ def offsets_figure(d: float = -0.2):
     p.line(curve[:, 0], curve[:, 1], color=style.CURVE, line_width=style.CURVE_WIDTH, legend_label="r(t)")
     p.line("x", "y", source=fig.source("offset"), color=style.PALETTE["orange"], line_width=2,
            legend_label="r + d n")
-    p.scatter("x", "y", source=fig.source("cusps"), color=style.WARNING, size=11, marker="diamond",
-              legend_label="cusps")
-    style.legend_below(p, ncols=3)
+    # (no legend entry: an empty source draws none; the caption names the diamonds)
+    p.scatter("x", "y", source=fig.source("cusps"), color=style.WARNING, size=11, marker="diamond")
+    style.legend_below(p, ncols=2)
     q = parts.xy_plot("ordinary cubic: offset not rational", (-0.5, 1.5), (-0.6, 1.4), equal_aspect=True)
     q.line(ordinary_curve[:, 0], ordinary_curve[:, 1], color=style.FADED_DARK, line_width=style.CURVE_WIDTH,
            legend_label="cubic")
@@ -314,7 +315,7 @@ def hermite_figure(theta0: float = 45.0, theta1: float = -45.0):
             turns = ph.tangent_angle(c.w, T_FRAMES) / (2 * np.pi) if np.isfinite(c.rotation_index) else \
                 np.full(len(T_FRAMES), np.nan)
             out[f"angle {i}"] = {"x": T_FRAMES, "y": turns - turns[0]}
-        lines = [f"{i}: {c.label}: rotation index {c.rotation_index:.3f}, energy {c.bending_energy:.3g}"
+        lines = [f"{i}: {c.label}: R = {c.rotation_index:.3f}, E = {c.bending_energy:.3g}"
                  + ("  ← good" if c.label == good.label else "") for i, c in enumerate(found)]
         out["label"] = {"text": ["\n".join(lines)]}
         return out
@@ -328,7 +329,8 @@ def hermite_figure(theta0: float = 45.0, theta1: float = -45.0):
                          "meet the data (thin, numbered as in the table) come from the two signs of "
                          "w2 = ±√r′(1) and of the root for w1; the good one (thick, pale) has the "
                          "least absolute rotation index. Black dashes: the ordinary cubic Hermite "
-                         "curve of the same data; black arrows: the end derivatives divided by 3. Right: "
+                         "curve of the same data; black bars: the end derivatives divided by 3. The table gives "
+                         "each quintic's absolute rotation index R and bending energy E. Right: "
                          "how far the tangent of each quintic has turned; the rotation index is the "
                          "total up-and-down travel of its graph. The other three make small loops "
                          "near the ends, where they turn through a full circle.",
