@@ -635,7 +635,8 @@ def _cagd_probe(fid):
     from ipywidgets.widgets import widget
     boxes = [w for w in list(widget._instances.values()) if getattr(getattr(w, "cagd_figure", None), "id", None) == fid]
     layout = [c for c in boxes[0].children if hasattr(c, "_model")][0]._model  # the BokehModel's layout
-    camera = {k: layout.select_one({"name": f"{fid}/camera/{k}"}).value for k in ("azimuth", "elevation")}
+    camera = {k: m.value for k in ("azimuth", "elevation")
+              if (m := layout.select_one({"name": f"{fid}/camera/{k}"})) is not None}  # a 3-D view's
     sources = {n: {c: [float(v) for v in s.data[c]] for c in ("x", "y", "z") if c in s.data}
                for n, s in boxes[0].cagd_sources.items()}
     print(json.dumps({"boxes": len(boxes), "camera": camera, "sources": sources}))
@@ -952,8 +953,22 @@ def test_live_chapter7_and_8_figures_in_jupyterlab():
     _in_jupyterlab(CONV_PAGE, scenario8)
 
 
+def _drag_with_mouse(page, xy, sx: int = 1, sy: int = 1):
+    """Press at ``xy``, move off at once (BOKEH_MOVE_PX), on to 45 px down (sy = 1) or up
+    (sy = −1) and a little right (sx = 1) or left (sx = −1), and release."""
+    page.mouse.move(*xy)
+    page.mouse.down()
+    page.mouse.move(xy[0] + 2 * sx, xy[1] + BOKEH_MOVE_PX * sy)
+    page.mouse.move(xy[0] + 4 * sx, xy[1] + 20 * sy, steps=2)
+    page.mouse.move(xy[0] + 8 * sx, xy[1] + 45 * sy, steps=4)
+    page.mouse.up()
+
+
 PH_PAGE = "ph-curves.md"
 PH_CUBIC_FIGURE = "S0.2-ph-cubic"
+PH_QUINTIC_FIGURE = "S0.3-ph-quintic"
+PH_LENGTH_FIGURE = "S0.4-arc-length"
+PH_OFFSET_FIGURE = "S0.5-offsets"
 PH_HERMITE_FIGURE = "S0.6-hermite"
 
 # true once entry `i` of the named source's (x, y) differs from `xy0` in every document holding
@@ -966,12 +981,16 @@ _MOVED_AT_JS = """
 
 
 @pytest.mark.browser
-def test_live_ph_hermite_slider_and_preimage_drag_in_jupyterlab():
-    """The PH chapter live (S0.2, S0.6). (1) The angle slider of r'(0) of the Hermite figure
-    one step right (45° to 50°, a value the static page has no frame for): the kernel's
-    ``compute`` must put cagd's good PH quintic for 50° into the browser. (2) A preimage point
-    of the PH cubic dragged with the mouse: the browser multiplies the dragged points in pairs
-    (LinearMap products, js/drag.js) and the curve must be cagd's PH cubic of the new preimage."""
+def test_live_ph_figures_in_jupyterlab():
+    """The PH chapter live, every figure (S0.2-S0.6). (1) S0.6: the angle slider of r'(0) of the
+    Hermite figure one step right (45° to 50°, a value the static page has no frame for): the
+    kernel's ``compute`` must put cagd's good PH quintic for 50° into the browser. (2) S0.2: a
+    preimage point of the PH cubic dragged with the mouse: the browser multiplies the dragged
+    points in pairs (LinearMap products, js/drag.js), the curve must be cagd's PH cubic of the
+    new preimage, and the kernel's copy of the figure holds the dragged points. (3) S0.3: the
+    same for the last preimage point of the quintic, its curve and its speed |w|². (4) S0.4: the
+    s/L slider one step: the kernel finds the point at the new exact arc length. (5) S0.5: the
+    d slider one step: the kernel's offset is cagd's rational offset at the new distance."""
     from cagd import bernstein, ph
     from cagd.plot.figures import ph_curves
 
@@ -1004,13 +1023,7 @@ def test_live_ph_hermite_slider_and_preimage_drag_in_jupyterlab():
         plot = f"{PH_CUBIC_FIGURE}/drag-plot"
         before = page.evaluate(_SOURCE_JS, curve_source)
         page.evaluate(_SCROLL_TO_PLOT_JS, plot)
-        xy = _settled_point_xy(page, plot, points_source, 1)
-        page.mouse.move(*xy)
-        page.mouse.down()
-        page.mouse.move(xy[0] + 2, xy[1] + BOKEH_MOVE_PX)  # off at once (see BOKEH_MOVE_PX)
-        page.mouse.move(xy[0] + 4, xy[1] + 20, steps=2)
-        page.mouse.move(xy[0] + 8, xy[1] + 45, steps=4)
-        page.mouse.up()
+        _drag_with_mouse(page, _settled_point_xy(page, plot, points_source, 1))
         last = len(before[0]["x"]) - 1
         wait(f"{curve_source!r} follows the drag", _MOVED_AT_JS, 30,
              arg=[curve_source, last, [before[0]["x"][last], before[0]["y"][last]]], polling=100)
@@ -1021,5 +1034,55 @@ def test_live_ph_hermite_slider_and_preimage_drag_in_jupyterlab():
         np.testing.assert_allclose(w[0], ph_curves.CUBIC_W[0], rtol=0, atol=0)
         after = page.evaluate(_SOURCE_JS, curve_source)
         np.testing.assert_allclose(_xy(after[0]), ph.evaluate(w, ph_curves.T), rtol=1e-12, atol=1e-12)
+        kernel = _kernel_state(page, PH_CUBIC_FIGURE)  # BokehModel synced the drag back
+        np.testing.assert_allclose(_xy(kernel["sources"]["points"]), w, rtol=0, atol=0)
+
+        # (3) drag the last preimage point of the PH quintic: curve and speed follow
+        plot = f"{PH_QUINTIC_FIGURE}/drag-plot"
+        names = {n: f"{PH_QUINTIC_FIGURE}/{n}" for n in ("points", "curve", "speed")}
+        before = page.evaluate(_SOURCE_JS, names["curve"])
+        last = len(before[0]["x"]) - 1
+        page.evaluate(_SCROLL_TO_PLOT_JS, plot)
+        _drag_with_mouse(page, _settled_point_xy(page, plot, names["points"], 2), -1, -1)
+        wait(f"{names['curve']!r} follows the drag", _MOVED_AT_JS, 30,
+             arg=[names["curve"], last, [before[0]["x"][last], before[0]["y"][last]]], polling=100)
+        page.wait_for_timeout(500)
+        w = _xy(page.evaluate(_SOURCE_JS, names["points"])[0])
+        np.testing.assert_allclose(w[:2], ph_curves.QUINTIC_W[:2], rtol=0, atol=0)
+        assert not np.allclose(w[2], ph_curves.QUINTIC_W[2]), "the drag did not move w2"
+        np.testing.assert_allclose(_xy(page.evaluate(_SOURCE_JS, names["curve"])[0]), ph.evaluate(w, ph_curves.T),
+                                   rtol=1e-12, atol=1e-12)
+        z = bernstein.evaluate(w, ph_curves.T)  # σ = |w|², from w(t) itself
+        np.testing.assert_allclose(page.evaluate(_SOURCE_JS, names["speed"])[0]["y"], (z * z).sum(axis=1),
+                                   rtol=1e-12, atol=1e-12)
+
+        # (4) the s/L slider one step right: the kernel walks to the new exact arc length
+        point = f"{PH_LENGTH_FIGURE}/point"
+        start = page.evaluate(_SOURCE_JS, point)[0]
+        _step_right(page, wait, remaining, PH_LENGTH_FIGURE, "s / L", 0.5, _readout_near(0.55))
+        wait(f"the kernel's observer updates {point!r}", _MOVED_AT_JS, 30,
+             arg=[point, 0, [start["x"][0], start["y"][0]]], polling=100)
+        page.wait_for_timeout(300)
+        w = ph_curves.SPEED_W
+        t = ph.parameter_at_length(w, 0.55 * ph.length(w))
+        assert float(ph.arc_length(w, t)) == pytest.approx(0.55 * ph.length(w), rel=1e-12)
+        np.testing.assert_allclose(_xy(page.evaluate(_SOURCE_JS, point)[0]), ph.evaluate(w, [t]),
+                                   rtol=0, atol=1e-12)
+
+        # (5) the d slider one step right (−0.20 to −0.15): the kernel's rational offset
+        offset = f"{PH_OFFSET_FIGURE}/offset"
+        start = page.evaluate(_SOURCE_JS, offset)[0]
+        _step_right(page, wait, remaining, PH_OFFSET_FIGURE, "d", "\u22120.20",
+                    "(el) => Math.abs(parseFloat(el.textContent.replace('\u2212', '-')) + 0.15) < 1e-9")
+        wait(f"the kernel's observer updates {offset!r}", _MOVED_AT_JS, 30,
+             arg=[offset, 30, [start["x"][30], start["y"][30]]], polling=100)
+        page.wait_for_timeout(300)
+        got = _xy(page.evaluate(_SOURCE_JS, offset)[0])
+        w, t = ph_curves.OFFSET_W, ph_curves.T_FRAMES
+        np.testing.assert_allclose(got, ph.offset(w, -0.15)(t), rtol=0, atol=1e-12)
+        # and at distance 0.15 along the normal, n = (y', −x')/σ from w(t) (r' = w²)
+        z = bernstein.evaluate(w, t)
+        n = np.column_stack([2 * z[:, 0] * z[:, 1], z[:, 1] ** 2 - z[:, 0] ** 2]) / (z * z).sum(axis=1)[:, None]
+        np.testing.assert_allclose(got - ph.evaluate(w, t), -0.15 * n, rtol=0, atol=1e-12)
 
     _in_jupyterlab(PH_PAGE, scenario)
