@@ -181,7 +181,7 @@ def arc_length_figure(fraction: float = 0.5):
         t = float(ph.parameter_at_length(w, fraction * total))
         point = ph.evaluate(w, t)
         s = float(ph.arc_length(w, t))
-        text = (f"s = {fraction:.2f} L = {s:.6f} at t = {t:.4f};  L = (σ0 + … + σ4)/5 = {total:.6f} "
+        text = (f"s = {fraction:.2f} × L = {s:.6f} at t = {t:.4f};  L = (σ0 + … + σ4)/5 = {total:.6f} "
                 f"exactly, σ = ({', '.join(f'{c:.3f}' for c in sigma)})")
         return {"point": parts.xy([point]), "graph point": {"x": [t], "y": [s]},
                 "label": {"text": [text]}}
