@@ -67,6 +67,10 @@ def _requests(browser, base: str, site: Path, page_path: str) -> dict:
 
     page.on("response", on_response)
     page.goto(f"{base}/{page_path}", wait_until="networkidle")
+    # MathJax fetches its components and fonts while it typesets, which on a page with many
+    # figures starts late: wait until it is done, then until the network is quiet again
+    page.evaluate("async () => { if (window.MathJax && MathJax.startup) await MathJax.startup.promise; }")
+    page.wait_for_load_state("networkidle")
     page.wait_for_timeout(1000)
     context.close()
     return files
