@@ -281,3 +281,42 @@ def test_C3_3_convex_sets_figure_ellipse_is_convex_crescent_is_not():
         q = bezier_curves.CONVEX_SET_CENTRE + u * bezier_curves.CONVEX_SET_RADII
         if len(q) == 2:
             assert all(_inside_polygon((1 - s) * q[0] + s * q[1], ellipse) for s in lam)
+
+
+@pytest.mark.parametrize("join", ["GC2", "GC1"])
+def test_C3_5_space_join_figure_planes_and_binormals(join):
+    # C3.5 (Chang figs. 3.5-3.7): the shaded rectangles lie in the osculating planes of the two
+    # curves at the join and the binormal segments are the binormals, all computed here from
+    # P' x P'' (not from the figure's code); at the GC2 join they agree, with equal curvature, for
+    # every η; at the GC1 join the tangents agree but the binormals do not
+    fig = bezier_curves.space_join_figure()
+    p = bezier_curves.SPACE_FIRST
+    for eta in fig.controls[1].grid:
+        data = fig.compute(join=join, eta=eta)
+        q = np.column_stack([data["q polygon"]["x"], data["q polygon"]["y"], data["q polygon"]["z"]])
+        np.testing.assert_array_equal(q[0], p[-1])
+        np.testing.assert_allclose(np.column_stack([data["q curve"]["x"], data["q curve"]["y"], data["q curve"]["z"]]),
+                                   curves.evaluate(q, np.linspace(0, 1, 61)), atol=1e-14)
+        d1p, d2p = 3 * (p[3] - p[2]), 6 * (p[3] - 2 * p[2] + p[1])
+        d1q, d2q = 3 * (q[1] - q[0]), 6 * (q[2] - 2 * q[1] + q[0])
+        bp, bq = np.cross(d1p, d2p), np.cross(d1q, d2q)
+        bp, bq = bp / np.linalg.norm(bp), bq / np.linalg.norm(bq)
+        assert np.cross(d1p, d1q) == pytest.approx(np.zeros(3), abs=1e-12) and d1p @ d1q > 0  # GC1 always
+        planes = np.column_stack([data["planes"]["x"], data["planes"]["y"], data["planes"]["z"]])
+        for corners, b, d1 in ((planes[:4], bp, d1p), (planes[4:], bq, d1q)):
+            np.testing.assert_allclose((corners - p[-1]) @ b, 0, atol=1e-14)  # in the osculating plane
+            assert np.linalg.matrix_rank(corners - corners[0], tol=1e-9) == 2
+        normals = np.column_stack([data["planes"]["nx"], data["planes"]["ny"], data["planes"]["nz"]])
+        np.testing.assert_allclose(normals, np.vstack([np.tile(bp, (4, 1)), np.tile(bq, (4, 1))]), atol=1e-14)
+        for name, b in (("p binormal", bp), ("q binormal", bq)):
+            seg = np.column_stack([data[name]["x"], data[name]["y"], data[name]["z"]])
+            np.testing.assert_allclose(np.cross(seg[1] - seg[0], b), 0, atol=1e-14)
+            assert (seg[1] - seg[0]) @ b > 0
+        kp = np.linalg.norm(np.cross(d1p, d2p)) / np.linalg.norm(d1p) ** 3
+        kq = np.linalg.norm(np.cross(d1q, d2q)) / np.linalg.norm(d1q) ** 3
+        if join == "GC2":
+            np.testing.assert_allclose(bq, bp, atol=1e-12)
+            assert kq == pytest.approx(kp, rel=1e-12)
+            assert "angle between the binormals 0.0°" in data["label"]["text"][0]
+        else:
+            assert np.degrees(np.arccos(bp @ bq)) > 10 and abs(kq - kp) > 0.1

@@ -820,3 +820,94 @@ def convex_sets_figure():
     fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
+
+
+# -- C3.5: a GC2 join of two space curves, in the 3-D view (Chang figs. 3.5-3.7) -------------
+
+SPACE_FIRST = np.array([[0.0, 0.0, 0.0], [0.6, -0.9, 0.05], [1.4, -1.0, 0.2], [2.0, -0.6, 0.35]])
+SPACE_LAST = np.array([2.9, 0.9, 1.3])  # q3, free: it lifts the second curve out of the plane
+SPACE_TILT = 0.5  # the GC1 join moves q2 this far along the binormal: off the osculating plane
+
+
+def _frame(points, end: bool):
+    """Unit tangent, principal normal and binormal of a curve at t = 1 (end) or t = 0."""
+    t = 1.0 if end else 0.0
+    d1 = curves.evaluate(curves.derivative(points, 1), t)
+    d2 = curves.evaluate(curves.derivative(points, 2), t)
+    tangent = d1 / np.linalg.norm(d1)
+    binormal = np.cross(d1, d2) / np.linalg.norm(np.cross(d1, d2))
+    return tangent, np.cross(binormal, tangent), binormal
+
+
+def space_join(join: str, eta: float, alpha: float = 1.0) -> np.ndarray:
+    """The second cubic: q0, q1, q2 from cagd's GC2 condition (24), tilted off the osculating
+    plane for the GC1 join, and the free q3."""
+    head = splines.gc2_join(SPACE_FIRST, alpha, eta)
+    if join != "GC2":
+        head[2] = head[2] + SPACE_TILT * _frame(SPACE_FIRST, True)[2]
+    return np.vstack([head, SPACE_LAST])
+
+
+def _plane_piece(centre, tangent, normal, ahead: bool) -> np.ndarray:
+    """A rectangle of the osculating plane at the join, behind it (first curve) or ahead."""
+    a = (0.0, 0.6) if ahead else (-0.6, 0.0)
+    return np.array([centre + s * tangent + r * normal for s, r in ((a[0], -0.4), (a[1], -0.4), (a[1], 0.4), (a[0], 0.4))])
+
+
+@register("C3.5-space-join")
+def space_join_figure(eta: float = 2.0):
+    """C3.5 (Chang figs. 3.5-3.7): at a GC2 join of space curves the osculating planes and
+    binormals agree; at a GC1 join they need not."""
+    from .. import view3d
+
+    s = np.linspace(0.0, 1.0, 61)
+    p_frame = _frame(SPACE_FIRST, True)
+    join_point = SPACE_FIRST[-1]
+    p_plane = _plane_piece(join_point, p_frame[0], p_frame[1], ahead=False)
+
+    def compute(join, eta):
+        q = space_join(join, eta)
+        q_frame = _frame(q, False)
+        q_plane = _plane_piece(join_point, q_frame[0], q_frame[1], ahead=True)
+        normals = np.vstack([np.tile(p_frame[2], (4, 1)), np.tile(q_frame[2], (4, 1))])
+        planes = np.vstack([p_plane, q_plane])
+        report = splines.join_continuity(SPACE_FIRST, q)
+        angle = np.degrees(np.arccos(np.clip(p_frame[2] @ q_frame[2], -1.0, 1.0)))
+        text = (f"{join}: curvature {report.curvature_p:.3f} | {report.curvature_q:.3f}; "
+                f"angle between the binormals {angle:.1f}°")
+        line = lambda pts: {"x": pts[:, 0], "y": pts[:, 1], "z": pts[:, 2]}  # noqa: E731
+        return {"planes": {"x": planes[:, 0], "y": planes[:, 1], "z": planes[:, 2],
+                           "nx": normals[:, 0], "ny": normals[:, 1], "nz": normals[:, 2]},
+                "p curve": line(curves.evaluate(SPACE_FIRST, s)), "q curve": line(curves.evaluate(q, s)),
+                "p polygon": line(SPACE_FIRST), "q polygon": line(q),
+                "p binormal": line(np.vstack([join_point, join_point + 0.6 * p_frame[2]])),
+                "q binormal": line(np.vstack([join_point, join_point + 0.6 * q_frame[2]])),
+                "label": parts.text(text)}
+
+    controls = [Choice("join", "join", ["GC2", "GC1"], "GC2"), Slider("eta", "η", 0, 3, 1, eta)]
+    fig = Figure("C3.5-space-join", compute, controls,
+                 caption="Two cubics in space joined at a point: the first (blue) and the second "
+                         "(orange), with their control polygons (thin). At the join each curve has "
+                         "its osculating plane (a rectangle, light blue behind the join for the first curve, "
+                         "yellow ahead of it for the second) and its binormal (the short segments, blue and "
+                         "orange). With the GC2 join of (22) the two rectangles lie in one plane and "
+                         "the binormals coincide, whatever η; the GC1 join lifts c₂ off that plane, the "
+                         "planes fold and the binormals part. Turn the view with its sliders or by "
+                         "dragging it.",
+                 alt="A 3-D view of two cubic space curves meeting at a point, with their control "
+                     "polygons, two small shaded rectangles of their osculating planes at the join and "
+                     "their binormal segments. A menu chooses a GC2 or GC1 join, a slider sets η, "
+                     "and two sliders turn the camera.")
+    frames = [compute(**v) for v in ({"join": j, "eta": e} for j in ("GC2", "GC1") for e in range(0, 4))]
+    everything = np.vstack([np.column_stack([f[n]["x"], f[n]["y"], f[n]["z"]]) for f in frames
+                            for n in ("planes", "p curve", "q curve", "p polygon", "q polygon", "p binormal", "q binormal")])
+    bounds = tuple((float(lo), float(hi)) for lo, hi in zip(everything.min(axis=0), everything.max(axis=0)))
+    blue, orange = style.PALETTE["blue"], style.PALETTE["orange"]
+    view = view3d.surface_view(fig, surface="planes", triangles=np.array([[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]]),
+                               curves={"p curve": blue, "q curve": orange, "p polygon": style.FADED_DARK,
+                                       "q polygon": style.FADED_DARK, "p binormal": blue, "q binormal": orange},
+                               fronts=[style.PALETTE["sky"]] * 2 + [style.PALETTE["yellow"]] * 2,
+                               bounds=bounds, azimuth=-60, elevation=35, title="a join of two space curves")
+    fig.layout = fig.with_readout("label", view.layout)
+    fig.view = view
+    return fig
