@@ -16,6 +16,7 @@ parts:
       - file: book/triangle-bernstein
       - file: book/triangle-positivity
       - file: book/triangle-convexity
+      - file: book/coons-surfaces
   - caption: Back matter
     chapters:
       - file: book/bibliography

@@ -22,6 +22,11 @@ convexity   convexity of triangular patches: directional derivatives, D1, D2, D3
             weakly convex B-nets, net lines, C^r joins across an edge, Grandine's obstruction
 copositive  copositive matrices: the 2 x 2 and Hadeler's 3 x 3 criteria, the reduction on the
             simplex, an exact decision for any n with a witness
+coons       Coons surfaces: parametric patches, Coons' notation (CoonsData), the ruled surface,
+            bilinear, cubic and quintic Hermite blending with their matrix forms, the bicubic
+            patch of the corner-information matrix, G1 joins
+tensor      tensor-product Bézier patches: evaluation, de Casteljau, degree elevation, partial
+            derivatives and normals, conversion from and to the bicubic Coons (Hermite) form
 plot        Bokeh figures of the book (imports bokeh; the modules above need numpy only)
 """
 
@@ -30,6 +35,7 @@ from . import (
     bernstein,
     circle,
     convexity,
+    coons,
     copositive,
     curves,
     operator,
@@ -38,6 +44,7 @@ from . import (
     positivity,
     rational,
     splines,
+    tensor,
     triangular,
 )
 
@@ -46,6 +53,7 @@ __all__ = [
     "bernstein",
     "circle",
     "convexity",
+    "coons",
     "copositive",
     "curves",
     "operator",
@@ -54,6 +62,7 @@ __all__ = [
     "positivity",
     "rational",
     "splines",
+    "tensor",
     "triangular",
 ]
 __version__ = "0.1.0"

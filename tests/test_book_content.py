@@ -16,7 +16,7 @@ PAGES = {p.stem: p.read_text() for p in BOOK.glob("*.md")}
 ALL_TEXT = "\n".join(PAGES.values())
 TESTS_TEXT = "\n".join(p.read_text() for p in (ROOT / "tests").rglob("*.py"))
 
-# The inventory items this edition covers (Chang's Chapters 1-8, Štampar's Sections 2-4).
+# The inventory items this edition covers (Chang's Chapters 1-9, Štampar's Sections 2-4).
 COVERED = ["C1.1", "C2.1", "C2.2", "C2.3", "C2.4", "C2.T2.1", "C2.E1", "C2.5", "C2.T2.2", "C2.T2.3",
            "C2.6", "C2.T2.4", "C2.T2.5", "C2.T2.6", "C2.7", "C2.T2.7", "S2.1",
            "C3.1", "C3.2", "C3.3", "C3.4", "C3.T3.1", "C3.T3.2", "C3.5", "C3.T3.3",
@@ -27,7 +27,8 @@ COVERED = ["C1.1", "C2.1", "C2.2", "C2.3", "C2.4", "C2.T2.1", "C2.E1", "C2.5", "
            "C6.T6.7", "C6.T6.8",
            "C7.1", "C7.T7.1", "C7.2", "C7.3", "C7.T7.2", "C7.4", "C7.E1",
            "C8.1", "C8.T8.1", "C8.T8.2", "C8.T8.3", "C8.2", "C8.T8.4", "C8.3", "C8.T8.5", "C8.4", "C8.T8.6",
-           "C8.5", "C8.T8.7", "C8.T8.8", "C8.6", "C8.7"]
+           "C8.5", "C8.T8.7", "C8.T8.8", "C8.6", "C8.7",
+           "C9.1", "C9.2", "C9.3", "C9.4", "C9.5", "C9.6", "C9.7", "C9.8"]
 
 
 @pytest.mark.parametrize("item", COVERED)

@@ -1,4 +1,5 @@
-"""Hostile input for every public function of cagd.curves, cagd.planar, cagd.splines, cagd.circle.
+"""Hostile input for every public function of cagd.curves, cagd.planar, cagd.splines, cagd.circle,
+cagd.coons and cagd.tensor.
 
 For each argument of each function (the table :data:`ARGUMENTS`) a list of bad values of its
 kind (control points, a real number, a positive number, a tolerance, a count, a flag, an array
@@ -22,7 +23,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from cagd import circle, curves, planar, splines
+from cagd import circle, coons, curves, planar, splines, tensor
 
 F = Fraction
 NAN, INF = float("nan"), float("inf")
@@ -42,6 +43,23 @@ P_JOIN = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]])
 Q_JOIN = np.array([[2.0, 1.0], [4.0, 1.0], [5.0, 2.0]])  # GC1, not C1
 SEGMENTS = [ARCH, np.array([[4.0, 0.0], [5.0, -2.0], [5.0, -6.0], [9.0, 1.0]])]
 KNOTS = [0.0, 1.0, 2.0]
+
+
+#: a bicubic patch (its corner-information matrix), its boundary data, a line, a bicubic net
+CORNER = np.arange(48, dtype=float).reshape(4, 4, 3) / 10
+DATA1 = coons.bicubic_data(CORNER)
+SIDES = {s: [DATA1[s], DATA1[s + ("_v" if s[0] == "u" else "_u")]] for s in ("u0", "u1", "0v", "1v")}
+NET = np.arange(48, dtype=float).reshape(4, 4, 3) / 7 + np.eye(4)[:, :, None] * [0, 0, 1]
+
+
+def net_data(net, order: int) -> coons.CoonsData:
+    """The boundary data up to this order of the tensor-product patch of ``net`` (compatible)."""
+    d = [[tensor.derivative(net, 0, j), tensor.derivative(net, j, 0)] for j in range(order + 1)]
+    return coons.CoonsData([dv[:, 0] for dv, _ in d], [dv[:, -1] for dv, _ in d], [du[0] for _, du in d],
+                           [du[-1] for _, du in d])
+
+
+DATA2 = net_data(NET, 2)
 
 
 def fracs(rows) -> np.ndarray:
@@ -113,6 +131,41 @@ CALLS = {
             lams, mus, method=method
         ),
     },
+    coons: {
+        "hermite_coefficients": lambda order=2: coons.hermite_coefficients(order),
+        "hermite_basis": lambda order=1, t=0.3, derivative=1: coons.hermite_basis(order, t, derivative),
+        "plane": lambda a=(1, 0, 0), b=(0, 1, 0), c=(0, 0, 1), u=0.3, v=0.4: coons.plane(a, b, c, u, v),
+        "sphere": lambda u=0.3, v=0.4: coons.sphere(u, v),
+        "sphere_partials": lambda u=0.3, v=0.4: coons.sphere_partials(u, v),
+        "normal": lambda r_u=(1, 0, 0), r_v=(0, 1, 0): coons.normal(r_u, r_v),
+        "CoonsData": lambda u0=SIDES["u0"], u1=SIDES["u1"], v0=SIDES["0v"], v1=SIDES["1v"], tol=1e-9: coons.CoonsData(
+            u0, u1, v0, v1, tol=tol),
+        "ruled": lambda u0=ARCH, u1=ZIGZAG, u=0.3, v=0.4: coons.ruled(u0, u1, u, v),
+        "blended": lambda data=DATA1, u=0.3, v=0.4, order=1, du=1, dv=0: coons.blended(data, u, v, order, du=du, dv=dv),
+        "blended_matrix": lambda data=DATA1, u=0.3, v=0.4, order=1: coons.blended_matrix(data, u, v, order),
+        "boundary_matrix": lambda data=DATA1, u=0.3, v=0.4, order=1: coons.boundary_matrix(data, u, v, order),
+        "bilinear": lambda data=DATA1, u=0.3, v=0.4: coons.bilinear(data, u, v),
+        "bilinear_matrix": lambda data=DATA1, u=0.3, v=0.4: coons.bilinear_matrix(data, u, v),
+        "cubic_blended": lambda data=DATA1, u=0.3, v=0.4: coons.cubic_blended(data, u, v),
+        "cubic_matrix": lambda data=DATA1, u=0.3, v=0.4: coons.cubic_matrix(data, u, v),
+        "quintic_blended": lambda data=DATA2, u=0.3, v=0.4: coons.quintic_blended(data, u, v),
+        "quintic_matrix": lambda data=DATA2, u=0.3, v=0.4: coons.quintic_matrix(data, u, v),
+        "corner_matrix": lambda data=DATA1, order=1: coons.corner_matrix(data, order),
+        "bicubic": lambda M=CORNER, u=0.3, v=0.4, du=0, dv=1: coons.bicubic(M, u, v, du=du, dv=dv),
+        "bicubic_normal": lambda M=CORNER, u=0.3, v=0.4: coons.bicubic_normal(M, u, v),
+        "bicubic_data": lambda M=CORNER: coons.bicubic_data(M),
+        "g1_join": lambda M=CORNER, lam=0.5, free=np.zeros((4, 2, 3)): coons.g1_join(M, lam, free),
+    },
+    tensor: {
+        "evaluate": lambda net=NET, u=0.3, v=0.4: tensor.evaluate(net, u, v),
+        "de_casteljau": lambda net=NET, u=0.3, v=0.4: tensor.de_casteljau(net, u, v),
+        "elevate": lambda net=NET, times_u=1, times_v=2: tensor.elevate(net, times_u, times_v),
+        "derivative": lambda net=NET, du=1, dv=1: tensor.derivative(net, du, dv),
+        "normal": lambda net=NET, u=0.3, v=0.4: tensor.normal(net, u, v),
+        "weights": lambda m=3, n=2, u=0.3, v=0.4: tensor.weights(m, n, u, v),
+        "from_hermite": lambda M=CORNER: tensor.from_hermite(M),
+        "to_hermite": lambda net=NET: tensor.to_hermite(net),
+    },
 }
 
 #: public names that are not functions (classes of results, constants)
@@ -130,11 +183,18 @@ KIND = {
     "tol": "tolerance", "rtol": "tolerance", "atol": "tolerance",
     "order": "count", "depth": "count", "times": "count", "n": "count", "samples": "count", "r": "count",
     "m": "count or None", "all_real": "flag", "segments": "segments", "knots": "knots", "method": "method",
+    "v": "parameters", "du": "count", "dv": "count", "derivative": "count", "times_u": "count", "times_v": "count",
+    "net": "net", "M": "corner matrix", "data": "coons data", "free": "free", "r_u": "vector", "r_v": "vector",
+    "c": "vector", "u0": "points", "u1": "points", "v0": "sides", "v1": "sides",
 }
 #: ... but for these
 KIND_HERE = {
     ("restrict", "a"): "real", ("classify", "lam"): "positive", ("classify", "mu"): "positive",
     ("cusp_curve", "lam"): "parameters",
+    ("plane", "a"): "vector", ("plane", "b"): "vector", ("CoonsData", "u0"): "sides", ("CoonsData", "u1"): "sides",
+    ("blended", "order"): "count or None", ("blended_matrix", "order"): "count or None",
+    ("boundary_matrix", "order"): "count or None", ("g1_join", "lam"): "positive",
+    ("de_casteljau", "u"): "real", ("de_casteljau", "v"): "real", ("weights", "m"): "count",
 }
 
 
@@ -184,6 +244,28 @@ BAD_VALUES = {
     ],
     "method": [("guess", ValueError), (None, ValueError), (3, ValueError)],
 }
+BAD_VALUES.update({
+    "net": [
+        (np.zeros(4), ValueError), ([[NAN, 0.0], [0.0, 0.0]], ValueError), (np.zeros((0, 2)), ValueError),
+        (np.zeros((2, 2, 2, 2)), ValueError), ("abc", TypeError), (None, TypeError),
+        ([[True, False], [False, True]], TypeError),
+    ],
+    "corner matrix": [
+        (np.zeros((3, 4, 3)), ValueError), (np.full((4, 4, 3), NAN), ValueError), (np.zeros((4, 4, 0)), ValueError),
+        (np.zeros(4), ValueError), ("abc", TypeError), (None, TypeError),
+    ],
+    "coons data": [(None, TypeError), ([1, 2], TypeError), ("abc", TypeError), (np.zeros((4, 4, 3)), TypeError)],
+    "sides": [
+        (None, TypeError), ("abc", TypeError), (np.zeros((2, 3)), TypeError), ([], TypeError),
+        ([[[NAN, 0.0, 0.0], [1.0, 1.0, 1.0]]], ValueError), ([[[True, False, True]]], TypeError),
+    ],
+    "vector": [
+        ([1.0, 2.0], ValueError), ([NAN, 0.0, 0.0], ValueError), ("abc", TypeError), (None, TypeError),
+        ([True, False, True], TypeError),
+    ],
+    "free": [(np.zeros((4, 3, 3)), ValueError), (np.full((4, 2, 3), NAN), ValueError), ("abc", TypeError),
+             ([[True]], TypeError)],
+})
 BAD_VALUES["positive"] = BAD_VALUES["real"] + [
     (0.0, ValueError), (-1.0, ValueError), (0, ValueError), (F(-1, 2), ValueError),
 ]
@@ -200,21 +282,21 @@ def _public_functions(module) -> set[str]:
     return set(module.__all__) - NOT_FUNCTIONS.get(module, set())
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, coons, tensor], ids=lambda m: m.__name__)
 def test_every_public_name_is_in_the_table(module):
     # a new public function must come with its good call in CALLS
     assert set(CALLS[module]) == _public_functions(module)
     assert NOT_FUNCTIONS.get(module, set()) <= set(module.__all__)
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, coons, tensor], ids=lambda m: m.__name__)
 def test_every_argument_of_every_function_has_a_kind(module):
     for func, call in CALLS[module].items():
         assert list(inspect.signature(call).parameters) == _signature(module, func), func  # each can be replaced
     assert [(f, arg) for m, f, arg, kind in ARGUMENTS if m is module and kind not in BAD_VALUES] == []
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, coons, tensor], ids=lambda m: m.__name__)
 def test_the_good_calls_work(module):
     for func, call in CALLS[module].items():
         call()  # raises if the table's good input is not good

@@ -950,3 +950,107 @@ def test_live_chapter7_and_8_figures_in_jupyterlab():
              10, arg=[f"{fid8}/readout/readout", html.escape(text, quote=False)])
 
     _in_jupyterlab(CONV_PAGE, scenario8)
+
+
+# -- Chapter 9: a G1 join and a Bézier net, live -------------------------------------------------
+
+COONS_PAGE = "coons-surfaces.md"
+JOIN_FIGURE = "C9.7-g1-join"
+NET_FIGURE = "C9.8-bezier-net"
+
+
+@pytest.mark.browser
+def test_live_chapter9_figures_in_jupyterlab():
+    """Chapter 9 live, on one JupyterLab page. C9.7: the ipywidgets λ slider one step right; the
+    kernel recomputes the second patch A: its points are the bicubic patch (22) of the corner
+    matrix built here by hand from C's (A's first column C's second, its third λ times C's
+    fourth, the free columns C's second shifted and C's fourth), evaluated with the Hermite
+    polynomials written out; the two patches share the seam and the readout says G1. C9.8: a net
+    point dragged up in the 3-D view lifts one height; the surface is the double Bernstein sum of
+    the new heights (written out here), the view paints it as the Python camera does, and the
+    kernel's copy of the figure holds the new heights."""
+    from cagd.plot.figures import coons_surfaces as cs
+    from tests.browser.test_view3d import READ, assert_painted
+
+    join_fig, net_fig = cs.g1_join_figure(), cs.bezier_net_figure()
+    lam = next(c for c in join_fig.controls if c.name == "lam")
+    lam1 = lam.value + lam.step
+    n = cs.JOIN_SAMPLES
+
+    def hermite(t):  # F0, F1, G0, G1 of Chang's Chapter 2, formula (7)
+        return np.array([1 - 3 * t ** 2 + 2 * t ** 3, 3 * t ** 2 - 2 * t ** 3, t - 2 * t ** 2 + t ** 3,
+                         -t ** 2 + t ** 3])
+
+    C = np.concatenate([cs.plane_matrix(), cs.JOIN_HEIGHTS[:, :, None]], axis=2)
+    A = np.stack([C[:, 1], 2 * C[:, 1] - C[:, 0], lam1 * C[:, 3], C[:, 3]], axis=1)
+    want_A = np.array([[np.einsum("r,rsd,s->d", hermite(u), A, hermite(v)) for v in cs.JOIN_U] for u in cs.JOIN_U])
+
+    def bernstein_sum(h, u, v):
+        return sum(math.comb(3, i) * u ** i * (1 - u) ** (3 - i) * math.comb(3, j) * v ** j * (1 - v) ** (3 - j)
+                   * h[i, j] for i in range(4) for j in range(4))
+
+    def scenario(page, wait, remaining):
+        def read(fid):
+            return page.evaluate("p => view3dRead(p)", fid)
+
+        names = [f"{JOIN_FIGURE}/surface", f"{JOIN_FIGURE}/readout", f"{NET_FIGURE}/screen/surface"]
+        wait("the widgets render and BokehJS holds both figures",
+             "(names) => !!document.querySelector('.widget-slider') && !!window.Bokeh && !!window.Bokeh.documents"
+             " && names.every(n => window.Bokeh.documents.some(d => d.get_model_by_name(n) !== null))",
+             60, arg=names, polling=250)
+        page.evaluate(READ)
+        _one_document(page, names)
+
+        # (1) C9.7: λ one step right, recomputed by the kernel
+        fid = JOIN_FIGURE
+        before = read(fid)
+        _step_right(page, wait, remaining, fid, lam.label, lam.value, _readout_near(lam1))
+        wait(f"the kernel's observer updates {fid}/surface",
+             "([name, z]) => Bokeh.documents.map(d => d.get_model_by_name(name)).filter(m => m)"
+             ".every(m => JSON.stringify(Array.from(m.data.z)) !== z)", 30,
+             arg=[f"{fid}/surface", json.dumps(before["sources"]["surface"]["z"])], polling=100)
+        page.wait_for_timeout(300)  # every source of the same update has arrived
+        shown = read(fid)
+        surface = shown["sources"]["surface"]
+        xyz = np.column_stack([surface[c] for c in ("x", "y", "z")])
+        np.testing.assert_allclose(xyz[n * n:].reshape(n, n, 3), want_A, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(xyz[:n * n].reshape(n, n, 3)[:, -1], want_A[:, 0], rtol=0, atol=1e-12)  # the seam
+        text = page.evaluate(_SOURCE_JS, f"{fid}/readout")[0]["text"][0]
+        assert text == join_fig.compute(lam=lam1, join=cs.JOINS[0])["readout"]["text"][0] and "(G1)" in text
+        assert_painted(join_fig, shown)
+
+        # (2) C9.8: drag a visible inner net point 40 px up in the view
+        fid = NET_FIGURE
+        page.evaluate(_SCROLL_TO_PLOT_JS, f"{fid}/drag-plot")
+        first = read(fid)
+        points = first["sources"]["screen/points"]
+        index = next((i for i in (5, 6, 9, 10, 1, 2, 4, 8) if not points["hidden"][i]), None)
+        assert index is not None, "the surface hides every inner net point at this camera"
+        xy = _settled_point_xy(page, f"{fid}/drag-plot", f"{fid}/screen/points", index)
+        page.mouse.move(*xy)
+        page.mouse.down()
+        for dy in (BOKEH_MOVE_PX, 16, 22, 28, 34, 40):
+            page.mouse.move(xy[0] + 0.5, xy[1] - dy)
+        page.mouse.up()
+        wait("the dragged height reaches the world net",
+             "([fid, i, z]) => view3dModel(fid + '/net').data.z[i] !== z", 10,
+             arg=[fid, index, first["sources"]["net"]["z"][index]], polling=100)
+        page.wait_for_timeout(300)
+        dragged = read(fid)
+        z_before, z_after = first["sources"]["net"]["z"], dragged["sources"]["net"]["z"]
+        moved = [i for i, (a, b) in enumerate(zip(z_before, z_after)) if a != b]
+        assert moved == [index], f"heights changed at {moved}, expected only at {index}"
+        assert z_after[index] > z_before[index] + 0.05, "dragged up, the height must rise"
+        h = np.array(z_after).reshape(4, 4)
+        want = np.array([[bernstein_sum(h, u, v) for v in cs.U] for u in cs.U]).ravel()
+        np.testing.assert_allclose(dragged["sources"]["surface"]["z"], want, rtol=0, atol=1e-9)
+        expected = net_fig.compute(heights=np.array(z_after))
+        for name in net_fig.view.spec.world_names:
+            for column, values in expected[name].items():
+                np.testing.assert_allclose(dragged["sources"][name][column], values, rtol=0, atol=1e-9,
+                                           err_msg=f"{name}.{column} after the drag")
+        assert_painted(net_fig, dragged)
+        kernel = _kernel_state(page, fid)
+        assert kernel["sources"]["net"]["z"] == z_after
+
+    _in_jupyterlab(COONS_PAGE, scenario)

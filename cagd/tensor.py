@@ -1,0 +1,168 @@
+"""Tensor-product Bézier patches over the unit square (beside Chang's Chapter 9, C9.8).
+
+A patch of degree (m, n) is ``r(u, v) = Σ_i Σ_j b_ij B_i^m(u) B_j^n(v)`` with its *control net*
+``b`` of shape ``(m + 1, n + 1, d)``: row i belongs to ``B_i^m(u)``, column j to ``B_j^n(v)``
+(a scalar patch may be given as ``(m + 1, n + 1)``). The weights ``B_i^m(u) B_j^n(v)`` are >= 0
+and sum to 1 on the square, so the patch lies in the convex hull of its net; its boundary
+curves are the Bézier curves of the net's boundary rows and columns.
+
+Surfaces are evaluated on grids as in :mod:`cagd.coons`: ``u`` of shape ``(p,)``, ``v`` of shape
+``(q,)``, points of shape ``(p, q, d)``. Fractions stay exact in :func:`de_casteljau`,
+:func:`elevate`, :func:`derivative`, :func:`from_hermite` and :func:`to_hermite`.
+
+>>> import numpy as np
+>>> from cagd import tensor
+>>> net = np.array([[0, 0], [0, 1]], dtype=float)     # z = uv, a bilinear patch
+>>> tensor.evaluate(net, 0.5, 0.5)[0, 0].tolist()
+[0.25]
+"""
+
+from __future__ import annotations
+
+import math
+from fractions import Fraction
+
+import numpy as np
+
+from . import _validate, bernstein
+from .coons import _common, _grid, _is_exact, _params, _poly_values
+
+__all__ = ["evaluate", "de_casteljau", "elevate", "derivative", "normal", "weights", "from_hermite", "to_hermite"]
+
+#: Hermite data (p(0), p(1), p'(0), p'(1)) -> the Bézier points of the cubic
+_TO_BEZIER = np.array([[1, 0, 0, 0], [1, 0, Fraction(1, 3), 0], [0, 1, 0, Fraction(-1, 3)], [0, 1, 0, 0]],
+                      dtype=object)
+#: ... and back: p(0) = b0, p(1) = b3, p'(0) = 3 (b1 - b0), p'(1) = 3 (b3 - b2)
+_TO_HERMITE = np.array([[1, 0, 0, 0], [0, 0, 0, 1], [-3, 3, 0, 0], [0, 0, -3, 3]], dtype=object)
+
+
+def _net(value, name: str = "net") -> np.ndarray:
+    arr = _validate.finite_array(value, name, allow_object=True)
+    if arr.ndim == 2:
+        arr = arr[:, :, None]
+    if arr.ndim != 3 or 0 in arr.shape:
+        raise ValueError(f"{name} must be a control net of shape (m+1, n+1, d) (or (m+1, n+1) for a scalar "
+                         f"patch); got an array of shape {np.shape(value)}")
+    return arr
+
+
+def _apply(matrix: np.ndarray, net: np.ndarray, axis: int) -> np.ndarray:
+    """``matrix`` (new, old) applied along ``axis`` (0: u, 1: v) of the net."""
+    matrix, net = _common(matrix, net)
+    out = np.tensordot(matrix, net, axes=(1, axis))  # new axis first
+    return out if axis == 0 else np.moveaxis(out, 0, 1)
+
+
+def evaluate(net, u, v) -> np.ndarray:
+    """Points of the patch on the grid ``u x v``: shape ``(len(u), len(v), d)``."""
+    b = _net(net)
+    u, v = _grid(u, v)
+    m, n = b.shape[0] - 1, b.shape[1] - 1
+    rows = _poly_values(b.reshape(m + 1, -1), u).reshape(len(u), n + 1, -1)  # curves in v, one per u
+    return _apply_values(rows, v)
+
+
+def _apply_values(rows: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``rows`` (p, n+1, d): the Bézier curves in v at the parameters v -> (p, q, d)."""
+    return np.stack([_poly_values(r, v) for r in rows])
+
+
+def de_casteljau(net, u, v) -> tuple[np.ndarray, list[np.ndarray], list[np.ndarray]]:
+    """The point at (u, v) by de Casteljau's algorithm in u, then in v.
+
+    Returns ``(point, u_levels, v_levels)``: ``u_levels[r]`` is the net after r steps in u
+    (shape ``(m + 1 - r, n + 1, d)``; the last is one row, a Bézier curve in v: the v-line
+    through the point), and ``v_levels`` the levels of that curve at v. Exact for Fractions.
+    """
+    b = _net(net)
+    u = _validate.real_number(u, "u", exact=True)
+    v = _validate.real_number(v, "v", exact=True)
+    if not _is_exact(b):
+        u, v = float(u), float(v)
+    elif not (isinstance(u, Fraction) and isinstance(v, Fraction)):
+        b = b.astype(float)
+    levels = [b.copy()]
+    while levels[-1].shape[0] > 1:
+        a = levels[-1]
+        levels.append((1 - u) * a[:-1] + u * a[1:])
+    curve = levels[-1][0]
+    v_levels = [curve.copy()]
+    while v_levels[-1].shape[0] > 1:
+        a = v_levels[-1]
+        v_levels.append((1 - v) * a[:-1] + v * a[1:])
+    return v_levels[-1][0], levels, v_levels
+
+
+def elevate(net, times_u: int = 1, times_v: int = 0) -> np.ndarray:
+    """The same patch with degree (m + times_u, n + times_v): elevation of every column (in u)
+    and of every row (in v) (:func:`cagd.bernstein.elevate`)."""
+    b = _net(net)
+    ru = _validate.nonnegative_int(times_u, "times_u")
+    rv = _validate.nonnegative_int(times_v, "times_v")
+    m, n, d = b.shape
+    if ru:
+        b = bernstein.elevate(b.reshape(m, n * d), ru).reshape(-1, n, d)
+    if rv:
+        m = b.shape[0]
+        b = np.moveaxis(bernstein.elevate(np.moveaxis(b, 1, 0).reshape(n, m * d), rv).reshape(-1, m, d), 0, 1)
+    return b
+
+
+def derivative(net, du: int = 0, dv: int = 0) -> np.ndarray:
+    """The net of the partial derivative ``∂u^du ∂v^dv``, of degree (m - du, n - dv):
+    ``m!/(m - du)! n!/(n - dv)!`` times the mixed differences of the net (one zero point
+    where a degree is exceeded)."""
+    b = _net(net)
+    du = _validate.nonnegative_int(du, "du")
+    dv = _validate.nonnegative_int(dv, "dv")
+    m, n, d = b.shape
+    if du:
+        b = bernstein.derivative(b.reshape(m, n * d), du).reshape(-1, n, d)
+    if dv:
+        m = b.shape[0]
+        b = np.moveaxis(bernstein.derivative(np.moveaxis(b, 1, 0).reshape(n, m * d), dv).reshape(-1, m, d), 0, 1)
+    return b
+
+
+def normal(net, u, v) -> np.ndarray:
+    """The normal ``r_u x r_v`` of a patch in R^3 on the grid (not unit): shape ``(len(u), len(v), 3)``."""
+    from .coons import normal as _cross
+
+    b = _net(net)
+    if b.shape[2] != 3:
+        raise ValueError(f"net must be a control net in R^3 for a normal, shape (m+1, n+1, 3); got shape {b.shape}")
+    return _cross(evaluate(derivative(b, 1, 0), u, v), evaluate(derivative(b, 0, 1), u, v))
+
+
+def weights(m: int, n: int, u, v) -> np.ndarray:
+    """The weights ``B_i^m(u_k) B_j^n(v_l)`` of the net's points, shape ``(len(u), len(v), m+1, n+1)``:
+    every one >= 0 on the square and each ``[k, l]`` block sums to 1 (the convex hull property)."""
+    m = _validate.nonnegative_int(m, "m")
+    n = _validate.nonnegative_int(n, "n")
+    u, v = _grid(u, v)
+    _validate.result_size(len(u) * len(v) * (m + 1) * (n + 1), "m, n, u and v", what="weights")
+    Bu = _poly_values(np.eye(m + 1, dtype=object if _is_exact(u) else float), u)
+    Bv = _poly_values(np.eye(n + 1, dtype=object if _is_exact(v) else float), v)
+    Bu, Bv = _common(Bu, Bv)
+    return Bu[:, None, :, None] * Bv[None, :, None, :]
+
+
+def from_hermite(M) -> np.ndarray:
+    """The Bézier net (4, 4, d) of the bicubic patch with Chang's 4 x 4 corner-information
+    matrix ``M`` (:func:`cagd.coons.bicubic`, (22)): ``H M H^T``, each Hermite cubic
+    ``(p0, p1, d0, d1)`` turned into its Bézier points ``(p0, p0 + d0/3, p1 - d1/3, p1)``."""
+    from .coons import _corner4
+
+    M = _corner4(M)
+    H = _TO_BEZIER if _is_exact(M) else _TO_BEZIER.astype(float)
+    return _apply(H, _apply(H, M, 0), 1)
+
+
+def to_hermite(net) -> np.ndarray:
+    """The corner-information matrix (4, 4, d) of a bicubic Bézier net: the inverse of
+    :func:`from_hermite` (the twist ``00_uv = 9 (b00 - b10 - b01 + b11)``, and so on)."""
+    b = _net(net)
+    if b.shape[:2] != (4, 4):
+        raise ValueError(f"net must be a bicubic net, shape (4, 4, d) (or (4, 4)); got shape {np.shape(net)}")
+    K = _TO_HERMITE if _is_exact(b) else _TO_HERMITE.astype(float)
+    return _apply(K, _apply(K, b, 0), 1)
