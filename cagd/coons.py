@@ -69,6 +69,8 @@ __all__ = [
 MAX_ORDER = 5
 #: at most this many grid points in one evaluation
 GRID_LIMIT = 1_000_000
+#: ... and in one evaluation by a matrix form (a bordered matrix built at every point)
+MATRIX_GRID_LIMIT = 2_500
 
 
 # -- checks at the edge (through cagd._validate) ---------------------------------------------------
@@ -98,10 +100,16 @@ def _order(value, name: str = "order") -> int:
     return k
 
 
-def _grid(u, v):
+def _grid(u, v, limit: int = GRID_LIMIT, d: int = 1):
     u, v = _params(u, "u"), _params(v, "v")
-    _validate.result_size(u.size * v.size, "u and v", limit=GRID_LIMIT, what="grid points")
+    _validate.result_size(u.size * v.size, "u and v", limit=limit, what="grid points")
+    _validate.result_size(u.size * v.size * d, "u and v", what="coordinates")
     return u, v
+
+
+def _finite(names: str, compute):
+    """``compute()``, refused by name when a float result overflows (cagd._validate)."""
+    return _validate.finite_result(names, compute)
 
 
 def _common(*arrays):
@@ -158,7 +166,12 @@ def _poly_values(coefficients: np.ndarray, t: np.ndarray, derivative: int = 0) -
     if derivative:
         if derivative > n:
             return np.zeros((len(t),) + c.shape[1:], dtype=c.dtype if _is_exact(c) and _is_exact(t) else float)
-        c = bernstein.derivative(c, derivative)
+        try:
+            c = bernstein.derivative(c, derivative)
+        except ValueError as exc:  # an overflow: inf, for the caller to refuse by its own arguments' names
+            if "overflows the float range" not in str(exc):
+                raise
+            return np.full((len(t),) + c.shape[1:], np.inf)
         n -= derivative
     B = _bernstein_values(n, t)
     c, B = _common(c, B)
@@ -175,7 +188,11 @@ def hermite_basis(order: int, t, derivative: int = 0) -> np.ndarray:
     k = _order(order)
     t = _params(t, "t")
     d = _validate.nonnegative_int(derivative, "derivative")
-    return _poly_values(hermite_coefficients(k).T, t, d)
+    return _finite("t", lambda: _hermite(k, t, d))
+
+
+def _hermite(k: int, t: np.ndarray, derivative: int = 0) -> np.ndarray:
+    return _poly_values(hermite_coefficients(k).T, t, derivative)
 
 
 # -- C9.1: parametric surfaces ----------------------------------------------------------------------
@@ -192,9 +209,9 @@ def plane(a, b, c, u, v) -> np.ndarray:
     """The plane ``r(u, v) = a u + b v + c`` (Chang's example 1) on the grid ``u x v``:
     shape ``(len(u), len(v), 3)``. Its normal ``r_u x r_v = a x b`` is the same everywhere."""
     a, b, c = (_vector(x, name) for x, name in ((a, "a"), (b, "b"), (c, "c")))
-    u, v = _grid(u, v)
+    u, v = _grid(u, v, d=3)
     a, b, c = _common(a, b, c)
-    return u[:, None, None] * a + v[None, :, None] * b + c
+    return _finite("a, b, c, u and v", lambda: u[:, None, None] * a + v[None, :, None] * b + c)
 
 
 def sphere(u, v) -> np.ndarray:
@@ -227,6 +244,10 @@ def normal(r_u, r_v) -> np.ndarray:
         np.broadcast_shapes(a.shape, b.shape)
     except ValueError:
         raise ValueError(f"r_v must have a shape that broadcasts with r_u's {a.shape}; got {b.shape}") from None
+    return _finite("r_u and r_v", lambda: _cross(a, b))
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     a, b = _common(a, b)
     return np.stack([a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1], a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2],
                      a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]], axis=-1)
@@ -299,7 +320,8 @@ class CoonsData:
             for b in (0, 1):
                 for i in range(k + 1):
                     for j in range(k + 1):
-                        p, q = self._corner_from_u(a, b, i, j), self._corner_from_v(a, b, i, j)
+                        p, q = _finite("u0, u1, v0, v1", lambda: (self._corner_from_u(a, b, i, j),
+                                                                  self._corner_from_v(a, b, i, j)))
                         exact = _is_exact(np.asarray(p)) and _is_exact(np.asarray(q))
                         diff = np.asarray(p - q, dtype=object if exact else float)
                         scale = max(1.0, float(np.max(np.abs(np.asarray(p, dtype=float)))))
@@ -359,17 +381,21 @@ def _data(value, name: str = "data", order: int = 0) -> CoonsData:
 
 def ruled(u0, u1, u, v) -> np.ndarray:
     """The ruled surface ``(1 - v) u0 + v u1`` between two Bézier curves (Chang (4)), on the
-    grid ``u x v``: shape ``(len(u), len(v), d)``. Each u-line... rather each v-line (u fixed)
+    grid ``u x v``: shape ``(len(u), len(v), d)``. Each v-line (u fixed)
     is a straight segment from ``u0(u)`` to ``u1(u)``."""
     a = _validate.control_points(u0, "u0", exact=True)
     b = _validate.control_points(u1, "u1", exact=True)
     if a.shape[1] != b.shape[1]:
         raise ValueError(f"u0 and u1 must be curves in one space; got points in R^{a.shape[1]} and R^{b.shape[1]}")
-    u, v = _grid(u, v)
-    A, B = _poly_values(a, u), _poly_values(b, u)
-    one = np.array([Fraction(1)], dtype=object) if _is_exact(v) else np.ones(1)
-    A, B, w = _common(A, B, v)
-    return (one[0] - w)[None, :, None] * A[:, None, :] + w[None, :, None] * B[:, None, :]
+    u, v = _grid(u, v, d=a.shape[1])
+
+    def compute():
+        A, B = _poly_values(a, u), _poly_values(b, u)
+        one = np.array([Fraction(1)], dtype=object) if _is_exact(v) else np.ones(1)
+        A, B, w = _common(A, B, v)
+        return (one[0] - w)[None, :, None] * A[:, None, :] + w[None, :, None] * B[:, None, :]
+
+    return _finite("u0, u1, u and v", compute)
 
 
 # -- C9.3 - C9.5: the blended patches -------------------------------------------------------------------
@@ -377,8 +403,8 @@ def ruled(u0, u1, u, v) -> np.ndarray:
 def _blend_parts(data: CoonsData, k: int, u, v, du: int, dv: int):
     """φ(u), φ(v) (Hermite basis of order k, differentiated), the side values S (in v), R (in u)
     and the corner block C (see :func:`corner_matrix`)."""
-    Pu = hermite_basis(k, u, du)  # (p, 2k+2)
-    Pv = hermite_basis(k, v, dv)
+    Pu = _hermite(k, u, du)  # (p, 2k+2)
+    Pv = _hermite(k, v, dv)
     # S_r(v) for r = 2j + e: side "ev", member j (∂^j/∂u^j at u = e), differentiated dv times in v
     S = np.stack([_poly_values(data.sides["1v" if e else "0v"][j], v, dv) for j in range(k + 1) for e in (0, 1)])
     R = np.stack([_poly_values(data.sides["u1" if e else "u0"][j], u, du) for j in range(k + 1) for e in (0, 1)])
@@ -406,12 +432,16 @@ def blended(data, u, v, order: int | None = None, *, du: int = 0, dv: int = 0) -
     if k > data.order:
         raise ValueError(f"order must be at most the order of the data ({data.order}); got {k}")
     du, dv = _check_derivative_orders(du, dv)
-    u, v = _grid(u, v)
-    Pu, Pv, S, R, C = _blend_parts(data, k, u, v, du, dv)
-    P1 = np.tensordot(Pu, S, axes=(1, 0))  # (p, q, d)
-    P2 = np.tensordot(R, Pv, axes=(0, 1)).transpose(0, 2, 1)  # R (r, p, d) x Pv (q, r) -> (p, d, q)
-    P12 = np.tensordot(np.tensordot(Pu, C, axes=(1, 0)), Pv, axes=(1, 1)).transpose(0, 2, 1)
-    return P1 + P2 - P12
+    u, v = _grid(u, v, d=data.dimension)
+
+    def compute():
+        Pu, Pv, S, R, C = _blend_parts(data, k, u, v, du, dv)
+        P1 = np.tensordot(Pu, S, axes=(1, 0))  # (p, q, d)
+        P2 = np.tensordot(R, Pv, axes=(0, 1)).transpose(0, 2, 1)  # R (r, p, d) x Pv (q, r) -> (p, d, q)
+        P12 = np.tensordot(np.tensordot(Pu, C, axes=(1, 0)), Pv, axes=(1, 1)).transpose(0, 2, 1)
+        return P1 + P2 - P12
+
+    return _finite("data, u and v", compute)
 
 
 def boundary_matrix(data, u, v, order: int | None = None) -> np.ndarray:
@@ -427,14 +457,17 @@ def boundary_matrix(data, u, v, order: int | None = None) -> np.ndarray:
     if u.size != 1 or v.size != 1:
         raise ValueError(f"u and v must be single numbers (the matrix depends on the point); got {u.size} and "
                          f"{v.size} values")
+    return _finite("data, u and v", lambda: _bordered(data, k, u, v))
+
+
+def _bordered(data: CoonsData, k: int, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """The bordered matrix at the single point (u[0], v[0]) (no checks)."""
     _, _, S, R, C = _blend_parts(data, k, u, v, 0, 0)
     m = 2 * k + 2
     M = np.zeros((m + 1, m + 1, data.dimension), dtype=C.dtype)
     if _is_exact(C):
         M[...] = Fraction(0)
-    M[0, 1:] = R[:, 0, :]
-    M[1:, 0] = S[:, 0, :]
-    M[1:, 1:] = C
+    M[0, 1:], M[1:, 0], M[1:, 1:] = R[:, 0, :], S[:, 0, :], C
     return M
 
 
@@ -444,21 +477,26 @@ def blended_matrix(data, u, v, order: int | None = None) -> np.ndarray:
     (19), (20))."""
     data = _data(data)
     k = data.order if order is None else _order(order)
-    u, v = _grid(u, v)
-    out = None
-    rows = []
-    for x in u:
-        a = np.concatenate([[-1], hermite_basis(k, [x])[0]])
-        row = []
-        for y in v:
-            M = boundary_matrix(data, [x], [y], k)
-            b = np.concatenate([[-1], hermite_basis(k, [y])[0]])
-            a_, M_, b_ = _common(np.asarray(a, dtype=M.dtype if _is_exact(M) else float), M,
-                                 np.asarray(b, dtype=M.dtype if _is_exact(M) else float))
-            row.append(-np.tensordot(a_, np.tensordot(M_, b_, axes=(1, 0)), axes=(0, 0)))
-        rows.append(row)
-    out = np.array(rows, dtype=object if all(_is_exact(np.asarray(r)) for row in rows for r in row) else float)
-    return out
+    if k > data.order:
+        raise ValueError(f"order must be at most the order of the data ({data.order}); got {k}")
+    u, v = _grid(u, v, limit=MATRIX_GRID_LIMIT)
+
+    def compute():
+        rows = []
+        for x in u:
+            a = np.concatenate([[-1], _hermite(k, np.array([x]))[0]])
+            row = []
+            for y in v:
+                M = _bordered(data, k, np.array([x]), np.array([y]))
+                b = np.concatenate([[-1], _hermite(k, np.array([y]))[0]])
+                a_, M_, b_ = _common(np.asarray(a, dtype=M.dtype if _is_exact(M) else float), M,
+                                     np.asarray(b, dtype=M.dtype if _is_exact(M) else float))
+                row.append(-np.tensordot(a_, np.tensordot(M_, b_, axes=(1, 0)), axes=(0, 0)))
+            rows.append(row)
+        exact = all(_is_exact(np.asarray(r)) for row in rows for r in row)
+        return np.array(rows, dtype=object if exact else float)
+
+    return _finite("data, u and v", compute)
 
 
 def bilinear(data, u, v) -> np.ndarray:
@@ -534,10 +572,13 @@ def bicubic(M, u, v, *, du: int = 0, dv: int = 0) -> np.ndarray:
     and twist vectors at the corners, shape ``(4, 4, d)`` (``(4, 4)`` for a scalar patch)."""
     M = _corner4(M)
     du, dv = _check_derivative_orders(du, dv)
-    u, v = _grid(u, v)
-    Pu, Pv = hermite_basis(1, u, du), hermite_basis(1, v, dv)
-    Pu, Pv, M = _common(Pu, Pv, M)
-    return np.tensordot(np.tensordot(Pu, M, axes=(1, 0)), Pv, axes=(1, 1)).transpose(0, 2, 1)
+    u, v = _grid(u, v, d=M.shape[2])
+
+    def compute():
+        Pu, Pv, M_ = _common(_hermite(1, u, du), _hermite(1, v, dv), M)
+        return np.tensordot(np.tensordot(Pu, M_, axes=(1, 0)), Pv, axes=(1, 1)).transpose(0, 2, 1)
+
+    return _finite("M, u and v", compute)
 
 
 def bicubic_normal(M, u, v) -> np.ndarray:
@@ -545,7 +586,8 @@ def bicubic_normal(M, u, v) -> np.ndarray:
     M = _corner4(M)
     if M.shape[2] != 3:
         raise ValueError(f"M must be the corner matrix of a patch in R^3 for a normal; got shape {M.shape}")
-    return normal(bicubic(M, u, v, du=1), bicubic(M, u, v, dv=1))
+    ru, rv = bicubic(M, u, v, du=1), bicubic(M, u, v, dv=1)
+    return _finite("M, u and v", lambda: _cross(ru, rv))
 
 
 def bicubic_data(M) -> CoonsData:
@@ -558,7 +600,7 @@ def bicubic_data(M) -> CoonsData:
         H = H.astype(float)
 
     def side(column_values):  # a cubic from (p(0), p(1), p'(0), p'(1)): Bézier points
-        return np.tensordot(H, column_values, axes=(1, 0))
+        return _finite("M", lambda: np.tensordot(H, column_values, axes=(1, 0)))
 
     # the side v = e, member j: column 2j + e of M, as a cubic in u: rows of M are (p0, p1, d0, d1) in u
     u0 = [side(M[:, 0]), side(M[:, 2])]
@@ -581,8 +623,7 @@ def g1_join(M, lam, free=None) -> np.ndarray:
     lam = _validate.positive_number(lam, "lam", exact=True, what=" (λ scales the slope across the seam)")
     A = M.copy()
     if free is None:
-        shift = M[:, 1] - M[:, 0]
-        free = np.stack([M[:, 1] + shift, M[:, 3]], axis=1)
+        free = _finite("M", lambda: np.stack([M[:, 1] + (M[:, 1] - M[:, 0]), M[:, 3]], axis=1))
     else:
         free = _validate.finite_array(free, "free", allow_object=True)
         if free.ndim == 2 and M.shape[2] == 1:
@@ -596,7 +637,7 @@ def g1_join(M, lam, free=None) -> np.ndarray:
     else:
         lam = float(lam)
     A[:, 0] = M[:, 1]
-    A[:, 2] = lam * np.asarray(M[:, 3], dtype=A.dtype)
+    A[:, 2] = _finite("M and lam", lambda: lam * np.asarray(M[:, 3], dtype=A.dtype))
     A[:, 1] = free[:, 0]
     A[:, 3] = free[:, 1]
     return A

@@ -25,7 +25,7 @@ from fractions import Fraction
 import numpy as np
 
 from . import _validate, bernstein
-from .coons import _common, _grid, _is_exact, _params, _poly_values
+from .coons import _common, _finite, _grid, _is_exact, _poly_values
 
 __all__ = ["evaluate", "de_casteljau", "elevate", "derivative", "normal", "weights", "from_hermite", "to_hermite"]
 
@@ -56,10 +56,14 @@ def _apply(matrix: np.ndarray, net: np.ndarray, axis: int) -> np.ndarray:
 def evaluate(net, u, v) -> np.ndarray:
     """Points of the patch on the grid ``u x v``: shape ``(len(u), len(v), d)``."""
     b = _net(net)
-    u, v = _grid(u, v)
+    u, v = _grid(u, v, d=b.shape[2])
     m, n = b.shape[0] - 1, b.shape[1] - 1
-    rows = _poly_values(b.reshape(m + 1, -1), u).reshape(len(u), n + 1, -1)  # curves in v, one per u
-    return _apply_values(rows, v)
+
+    def compute():
+        rows = _poly_values(b.reshape(m + 1, -1), u).reshape(len(u), n + 1, -1)  # curves in v, one per u
+        return _apply_values(rows, v)
+
+    return _finite("net, u and v", compute)
 
 
 def _apply_values(rows: np.ndarray, v: np.ndarray) -> np.ndarray:
@@ -81,16 +85,22 @@ def de_casteljau(net, u, v) -> tuple[np.ndarray, list[np.ndarray], list[np.ndarr
         u, v = float(u), float(v)
     elif not (isinstance(u, Fraction) and isinstance(v, Fraction)):
         b = b.astype(float)
-    levels = [b.copy()]
-    while levels[-1].shape[0] > 1:
-        a = levels[-1]
-        levels.append((1 - u) * a[:-1] + u * a[1:])
-    curve = levels[-1][0]
-    v_levels = [curve.copy()]
-    while v_levels[-1].shape[0] > 1:
-        a = v_levels[-1]
-        v_levels.append((1 - v) * a[:-1] + v * a[1:])
-    return v_levels[-1][0], levels, v_levels
+    _validate.result_size(b.size * b.shape[0] // 2, "net", what="numbers in the levels")
+
+    def compute():
+        levels = [b.copy()]
+        while levels[-1].shape[0] > 1:
+            a = levels[-1]
+            levels.append((1 - u) * a[:-1] + u * a[1:])
+        v_levels = [levels[-1][0].copy()]
+        while v_levels[-1].shape[0] > 1:
+            a = v_levels[-1]
+            v_levels.append((1 - v) * a[:-1] + v * a[1:])
+        return [v_levels[-1][0], *levels, *v_levels]
+
+    parts = _finite("net, u and v", compute)
+    count = b.shape[0]
+    return parts[0], parts[1:1 + count], parts[1 + count:]
 
 
 def elevate(net, times_u: int = 1, times_v: int = 0) -> np.ndarray:
@@ -100,12 +110,18 @@ def elevate(net, times_u: int = 1, times_v: int = 0) -> np.ndarray:
     ru = _validate.nonnegative_int(times_u, "times_u")
     rv = _validate.nonnegative_int(times_v, "times_v")
     m, n, d = b.shape
-    if ru:
-        b = bernstein.elevate(b.reshape(m, n * d), ru).reshape(-1, n, d)
-    if rv:
-        m = b.shape[0]
-        b = np.moveaxis(bernstein.elevate(np.moveaxis(b, 1, 0).reshape(n, m * d), rv).reshape(-1, m, d), 0, 1)
-    return b
+    _validate.result_size((m + ru) * (n + rv) * d, "times_u and times_v", what="coefficients")
+
+    def compute():
+        c = b
+        if ru:
+            c = bernstein.elevate(c.reshape(m, n * d), ru).reshape(-1, n, d)
+        if rv:
+            k = c.shape[0]
+            c = np.moveaxis(bernstein.elevate(np.moveaxis(c, 1, 0).reshape(n, k * d), rv).reshape(-1, k, d), 0, 1)
+        return c
+
+    return _finite("net", compute)
 
 
 def derivative(net, du: int = 0, dv: int = 0) -> np.ndarray:
@@ -116,22 +132,38 @@ def derivative(net, du: int = 0, dv: int = 0) -> np.ndarray:
     du = _validate.nonnegative_int(du, "du")
     dv = _validate.nonnegative_int(dv, "dv")
     m, n, d = b.shape
-    if du:
-        b = bernstein.derivative(b.reshape(m, n * d), du).reshape(-1, n, d)
-    if dv:
-        m = b.shape[0]
-        b = np.moveaxis(bernstein.derivative(np.moveaxis(b, 1, 0).reshape(n, m * d), dv).reshape(-1, m, d), 0, 1)
-    return b
+
+    def compute():
+        c = b
+        if du:
+            c = _differentiate(c.reshape(m, n * d), du).reshape(-1, n, d)
+        if dv:
+            k = c.shape[0]
+            c = np.moveaxis(_differentiate(np.moveaxis(c, 1, 0).reshape(n, k * d), dv).reshape(-1, k, d), 0, 1)
+        return c
+
+    return _finite("net", compute)
+
+
+def _differentiate(a: np.ndarray, k: int) -> np.ndarray:
+    """:func:`cagd.bernstein.derivative`, with inf for an overflow (refused by the caller, by name)."""
+    try:
+        return bernstein.derivative(a, k)
+    except ValueError as exc:
+        if "overflows the float range" not in str(exc):
+            raise
+        return np.full((max(a.shape[0] - k, 1),) + a.shape[1:], np.inf)
 
 
 def normal(net, u, v) -> np.ndarray:
     """The normal ``r_u x r_v`` of a patch in R^3 on the grid (not unit): shape ``(len(u), len(v), 3)``."""
-    from .coons import normal as _cross
+    from .coons import _cross
 
     b = _net(net)
     if b.shape[2] != 3:
         raise ValueError(f"net must be a control net in R^3 for a normal, shape (m+1, n+1, 3); got shape {b.shape}")
-    return _cross(evaluate(derivative(b, 1, 0), u, v), evaluate(derivative(b, 0, 1), u, v))
+    ru, rv = evaluate(derivative(b, 1, 0), u, v), evaluate(derivative(b, 0, 1), u, v)
+    return _finite("net, u and v", lambda: _cross(ru, rv))
 
 
 def weights(m: int, n: int, u, v) -> np.ndarray:
@@ -141,10 +173,14 @@ def weights(m: int, n: int, u, v) -> np.ndarray:
     n = _validate.nonnegative_int(n, "n")
     u, v = _grid(u, v)
     _validate.result_size(len(u) * len(v) * (m + 1) * (n + 1), "m, n, u and v", what="weights")
-    Bu = _poly_values(np.eye(m + 1, dtype=object if _is_exact(u) else float), u)
-    Bv = _poly_values(np.eye(n + 1, dtype=object if _is_exact(v) else float), v)
-    Bu, Bv = _common(Bu, Bv)
-    return Bu[:, None, :, None] * Bv[None, :, None, :]
+
+    def compute():
+        Bu = _poly_values(np.eye(m + 1, dtype=object if _is_exact(u) else float), u)
+        Bv = _poly_values(np.eye(n + 1, dtype=object if _is_exact(v) else float), v)
+        Bu, Bv = _common(Bu, Bv)
+        return Bu[:, None, :, None] * Bv[None, :, None, :]
+
+    return _finite("u and v", compute)
 
 
 def from_hermite(M) -> np.ndarray:
@@ -155,7 +191,7 @@ def from_hermite(M) -> np.ndarray:
 
     M = _corner4(M)
     H = _TO_BEZIER if _is_exact(M) else _TO_BEZIER.astype(float)
-    return _apply(H, _apply(H, M, 0), 1)
+    return _finite("M", lambda: _apply(H, _apply(H, M, 0), 1))
 
 
 def to_hermite(net) -> np.ndarray:
@@ -165,4 +201,4 @@ def to_hermite(net) -> np.ndarray:
     if b.shape[:2] != (4, 4):
         raise ValueError(f"net must be a bicubic net, shape (4, 4, d) (or (4, 4)); got shape {np.shape(net)}")
     K = _TO_HERMITE if _is_exact(b) else _TO_HERMITE.astype(float)
-    return _apply(K, _apply(K, b, 0), 1)
+    return _finite("net", lambda: _apply(K, _apply(K, b, 0), 1))

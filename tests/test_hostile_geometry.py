@@ -620,3 +620,119 @@ def test_no_result_shares_memory_with_a_one_point_input():
             assert not np.shares_memory(call(points), points)
         segments = [points, points]
         assert not np.shares_memory(splines.evaluate_spline(segments, [0, 1, 2], 1.0), points)
+
+
+# ---------------------------------------------------------------------------------------------
+# cagd.coons and cagd.tensor: huge grids, overflow, no shared memory
+# ---------------------------------------------------------------------------------------------
+
+#: a corner matrix whose entries alternate in sign near the float limit: differences overflow
+ALTERNATING = np.where(np.indices((4, 4, 3)).sum(axis=0) % 2 == 0, 1.0, -1.0) * 1.7e308
+LINE_DATA = coons.CoonsData([[[0.0], [1.0]]], [[[1.0], [2.0]]], [[[0.0], [1.0]]], [[[1.0], [2.0]]])
+
+
+def test_coons_and_tensor_refuse_huge_grids_before_allocation():
+    fine = np.linspace(0, 1, 1001)  # 1001^2 grid points: above the limit of 10^6
+    for call in (lambda: coons.bicubic(CORNER, fine, fine), lambda: coons.blended(DATA1, fine, fine),
+                 lambda: coons.plane((1, 0, 0), (0, 1, 0), (0, 0, 0), fine, fine), lambda: coons.sphere(fine, fine),
+                 lambda: tensor.evaluate(NET, fine, fine), lambda: tensor.weights(3, 3, fine, fine)):
+        with pytest.raises(ValueError, match=r"^u and v asks for a result of 1e\+06 grid points"):
+            call()
+    # the matrix forms build a bordered matrix at every point: a lower cap
+    t = np.linspace(0, 1, 51)
+    with pytest.raises(ValueError, match=r"^u and v asks for a result of 2.6e\+03 grid points"):
+        coons.cubic_matrix(DATA1, t, t)
+    assert coons.cubic_matrix(DATA1, t[:50], t[:50]).shape == (50, 50, 3)
+    # few grid points but many coordinates each
+    wide = np.zeros((2, 2, 10**5))
+    with pytest.raises(ValueError, match=r"^u and v asks for a result of .* coordinates"):
+        tensor.evaluate(wide, t, t[:20])
+    with pytest.raises(ValueError, match=r"^times_u and times_v asks for a result"):
+        tensor.elevate(np.zeros((2, 2, 1)), 10**4, 10**4)
+
+
+@pytest.mark.parametrize(
+    "call, names",
+    [
+        (lambda: coons.hermite_basis(1, 1e200), "t"),
+        (lambda: coons.plane((1e308, 0, 0), (1e308, 0, 0), (0, 0, 0), 1.5, 1.5), "a, b, c, u and v"),
+        (lambda: coons.normal((1e200, 1e200, 0), (0, 1e200, 1e200)), "r_u and r_v"),
+        (lambda: coons.CoonsData([[[-1.7e308], [1.7e308]], [[0.0], [0.0]]], [[[1e308], [1e308]], [[0.0], [0.0]]],
+                                 [[[-1.7e308], [1e308]], [[0.0], [0.0]]], [[[1.7e308], [1e308]], [[0.0], [0.0]]]),
+         "u0, u1, v0, v1"),
+        (lambda: coons.ruled([[1e308]], [[-1e308]], 0.5, 3.0), "u0, u1, u and v"),
+        (lambda: coons.bilinear(LINE_DATA, 1e155, 1e155), "data, u and v"),
+        (lambda: coons.blended(DATA1, 1e120, 1e120), "data, u and v"),
+        (lambda: coons.blended_matrix(DATA1, 1e120, 0.5), "data, u and v"),
+        (lambda: coons.boundary_matrix(DATA1, 1e120, 0.5), "data, u and v"),
+        (lambda: coons.quintic_blended(DATA2, 0.5, 1e80), "data, u and v"),
+        (lambda: coons.bicubic(CORNER * 1e307, 3.0, 3.0), "M, u and v"),
+        (lambda: coons.bicubic(CORNER, 1e200, 0.5), "M, u and v"),
+        (lambda: coons.bicubic_normal(CORNER * 1e200, 0.5, 0.5), "M, u and v"),
+        (lambda: coons.bicubic_data(ALTERNATING), "M"),
+        (lambda: coons.g1_join(CORNER * 1e307, 1e10), "M and lam"),
+        (lambda: coons.g1_join(ALTERNATING, 1), "M"),
+        (lambda: tensor.evaluate(NET * 1e306, 5.0, 5.0), "net, u and v"),
+        (lambda: tensor.de_casteljau(NET * 1e306, 5.0, 5.0), "net, u and v"),
+        (lambda: tensor.derivative(ALTERNATING, 0, 2), "net"),
+        (lambda: tensor.normal(NET * 1e200, 0.5, 0.5), "net, u and v"),
+        (lambda: tensor.weights(3, 3, 1e200, 0.5), "u and v"),
+        (lambda: tensor.from_hermite(ALTERNATING), "M"),
+        (lambda: tensor.to_hermite(ALTERNATING), "net"),
+    ],
+)
+def test_coons_and_tensor_results_beyond_the_float_range_are_refused(call, names):
+    with pytest.raises(ValueError, match="^" + re.escape(names) + ": the result overflows the float range"):
+        call()
+
+
+def test_coons_and_tensor_keep_extreme_but_finite_results():
+    # convex combinations of huge points stay finite: no false alarm
+    big = np.full((4, 4, 3), 1.7e308)
+    assert np.all(tensor.evaluate(big, [0.0, 0.5, 1.0], 0.5) == 1.7e308)
+    np.testing.assert_allclose(tensor.elevate(big, 2, 1), np.full((6, 5, 3), 1.7e308), rtol=1e-15)
+    tiny = CORNER * 1e-300  # the bicubic patch and its Bézier form scale as the data
+    np.testing.assert_allclose(coons.bicubic(tiny, 0.3, 0.6) / 1e-300, coons.bicubic(CORNER, 0.3, 0.6), rtol=1e-12)
+    np.testing.assert_allclose(tensor.from_hermite(tiny) / 1e-300, tensor.from_hermite(CORNER), rtol=1e-12,
+                               atol=1e-12 * np.abs(CORNER).max())  # entries near 0 come from cancellation
+
+
+COONS_ALIAS_CALLS = [
+    ("plane", lambda M: coons.plane(M[0, 0], M[0, 1], M[0, 2], 0.0, 0.0)),
+    ("normal", lambda M: coons.normal(M, M)),
+    ("ruled", lambda M: coons.ruled(M[0], M[1], 0.0, 0.0)),
+    ("bicubic", lambda M: coons.bicubic(M, 0, 0)),
+    ("bicubic_data", lambda M: coons.bicubic_data(M).sides["u0"]),
+    ("corner_matrix", lambda M: coons.corner_matrix(coons.bicubic_data(M))),
+    ("g1_join", lambda M: coons.g1_join(M, 1)),
+    ("g1_join free", lambda M: coons.g1_join(M, 1, M[:, :2])),
+    ("evaluate", lambda M: tensor.evaluate(M, 0, 0)),
+    ("de_casteljau 0", lambda M: tensor.de_casteljau(M, 0, 0)),
+    ("elevate 0", lambda M: tensor.elevate(M, 0, 0)),
+    ("derivative 0", lambda M: tensor.derivative(M, 0, 0)),
+    ("from_hermite", tensor.from_hermite),
+    ("to_hermite", tensor.to_hermite),
+]
+
+
+@pytest.mark.parametrize("name, call", COONS_ALIAS_CALLS, ids=[name for name, _ in COONS_ALIAS_CALLS])
+@pytest.mark.parametrize("exact", [False, True], ids=["floats", "fractions"])
+def test_no_coons_or_tensor_result_shares_memory_with_its_input(name, call, exact):
+    M = np.array([[[F(int(x), 3) for x in p] for p in row] for row in np.arange(48).reshape(4, 4, 3)], dtype=object)
+    M = M if exact else M.astype(float)
+    before = M.copy()
+    parts = list(_arrays(call(M)))
+    assert parts, name
+    for part in parts:
+        assert not np.shares_memory(part, M), name
+        if part.dtype == object:  # no shared element either: writing to it leaves the input alone
+            part.flat[:] = 99
+    assert np.array_equal(M, before)
+
+
+def test_coons_data_is_not_changed_through_its_inputs_or_answers():
+    u0 = DATA1["u0"]
+    data = coons.CoonsData([u0, DATA1["u0_v"]], SIDES["u1"], SIDES["0v"], SIDES["1v"])
+    u0[:] = 7.0  # the caller's array changes afterwards ...
+    data["u0"][:] = 5.0  # ... and so does an answer
+    np.testing.assert_array_equal(data["u0"], DATA1["u0"])
