@@ -338,20 +338,15 @@ class CoonsData:
             raise KeyError(f"{name!r} is not a name of Coons' notation (u0, 0v_u, 01, 10_uv, ...)")
         base, us, vs = _NAME.match(name).groups()
         us, vs = len(us or ""), len(vs or ""),
-        if base in ("u0", "u1"):
-            if us:
-                raise KeyError(f"{name!r}: a derivative along the side u{base[1]} is its curve's derivative; "
-                               f"ask for {base}{'_' + 'v' * vs if vs else ''} and differentiate it")
-            if vs > self.order:
-                raise KeyError(f"{name!r}: this data holds derivatives across the sides up to order {self.order}")
-            return self.sides[base][vs].copy()
-        if base in ("0v", "1v"):
-            if vs:
+        if base in _SIDES:  # u0, u1 are curves in u (derivatives across: in v); 0v, 1v the other way
+            across = "v" if base[0] == "u" else "u"
+            along, order = (us, vs) if across == "v" else (vs, us)
+            if along:
                 raise KeyError(f"{name!r}: a derivative along the side {base} is its curve's derivative; "
-                               f"ask for {base}{'_' + 'u' * us if us else ''} and differentiate it")
-            if us > self.order:
+                               f"ask for {base}{'_' + across * order if order else ''} and differentiate it")
+            if order > self.order:
                 raise KeyError(f"{name!r}: this data holds derivatives across the sides up to order {self.order}")
-            return self.sides[base][us].copy()
+            return self.sides[base][order].copy()
         if vs > self.order:
             raise KeyError(f"{name!r}: this data holds derivatives across the sides up to order {self.order}")
         return self._corner_from_u(int(base[0]), int(base[1]), us, vs)

@@ -464,6 +464,38 @@ def test_C9_7_a_broken_cross_boundary_column_loses_the_common_tangent_plane():
         coons.g1_join(M, -1)
 
 
+def test_C9_7_exercise_lambda_negative_folds_back_and_lambda_zero_has_no_tangent_plane():
+    # Exercise 9.3: A's third column λ times C's fourth, by hand (g1_join refuses λ <= 0)
+    M = random_corner_matrix(115)
+    u = random_fractions(5, 116)
+    for lam in (F(-3, 2), F(0)):
+        A = coons.g1_join(M, 1)
+        A[:, 2] = lam * M[:, 3]
+        for x in u:
+            cu, cv = coons.bicubic(M, [x], [F(1)], du=1)[0, 0], coons.bicubic(M, [x], [F(1)], dv=1)[0, 0]
+            au, av = coons.bicubic(A, [x], [F(0)], du=1)[0, 0], coons.bicubic(A, [x], [F(0)], dv=1)[0, 0]
+            nc, na = _cross(cu, cv), _cross(au, av)
+            assert _cross(nc, na) == [0, 0, 0]  # parallel (or zero) normals
+            if lam < 0:
+                assert sum(p * q for p, q in zip(nc, na)) < 0  # pointing to opposite sides: A folds back
+            else:
+                assert na == [0, 0, 0] and nc != [0, 0, 0]  # A_u x A_v = 0 on the seam
+
+
+def test_C9_3_exercise_straight_sides_give_the_bilinear_surface_a_hyperbolic_paraboloid():
+    # Exercise 9.1: corners 00 = 0, 10 = (1, 0, 0), 01 = (0, 1, 0), 11 = (1, 1, h), straight sides
+    for h in (F(1), F(-5, 3)):
+        c00, c10, c01, c11 = ([F(0)] * 3, [F(1), F(0), F(0)], [F(0), F(1), F(0)], [F(1), F(1), h])
+        seg = lambda a, b: np.array([a, b], dtype=object)  # noqa: E731 (a straight side, degree 1)
+        data = coons.CoonsData([seg(c00, c10)], [seg(c01, c11)], [seg(c00, c01)], [seg(c10, c11)])
+        u, v = random_fractions(5, 117), random_fractions(5, 118)
+        S = coons.bilinear(data, u, v)
+        for i, x in enumerate(u):
+            for j, y in enumerate(v):
+                assert list(S[i, j]) == [x, y, h * x * y]  # z = h x y
+        assert list(coons.bilinear(data, [F(1, 2)], [F(1, 2)])[0, 0]) == [F(1, 2), F(1, 2), h / 4]
+
+
 # ---------------------------------------------------------------------------------------------
 # C9.8 Coons versus Bézier
 # ---------------------------------------------------------------------------------------------
@@ -522,6 +554,9 @@ def test_C9_8_twist_vectors_change_only_the_inside_and_by_at_most_16_729_of_thei
             assert np.abs(edge).max() < 1e-14  # the boundary curves and corners do not see it
         # G(u) G(v) with max |G0| = max u (1 - u)^2 = 4/27 at u = 1/3: at most (4/27)^2 = 16/729
         assert abs(np.abs(moved[..., 2]).max() - 16 / 729) < 1e-12
+        # ... taken where |G| is largest in each variable: 1/3 next to a corner at 0, 2/3 next to one at 1
+        i, j = np.unravel_index(np.abs(moved[..., 2]).argmax(), moved.shape[:2])
+        assert (u[i], u[j]) == (u[20 if r == 2 else 40], u[20 if s == 2 else 40])
         # while the Bézier net shows it: b11 (or its neighbour) moves by 1/9
         dnet = tensor.from_hermite(T) - tensor.from_hermite(M)
         assert abs(np.abs(dnet).max() - 1 / 9) < 1e-15

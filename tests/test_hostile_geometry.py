@@ -601,15 +601,19 @@ ALIAS_CALLS = [
 def test_no_result_shares_memory_with_its_input(name, call, exact):
     for rows in ([[0, 0], [1, 2], [3, 2], [4, 0]], [[0, 0], [2, 1]]):
         points = fracs(rows) if exact else np.array(rows, dtype=float)
-        before = points.copy()
-        result = call(points)
-        parts = list(_arrays(result))
-        assert parts, name
-        for part in parts:
-            assert not np.shares_memory(part, points), name
-            if part.dtype == object:  # no shared element either: writing to it leaves the input alone
-                part.flat[:] = 99
-        assert np.array_equal(points, before)
+        _assert_unshared(name, call, points)
+
+
+def _assert_unshared(name, call, given):
+    """``call(given)`` returns arrays that share no memory and no element with ``given``."""
+    before = given.copy()
+    parts = list(_arrays(call(given)))
+    assert parts, name
+    for part in parts:
+        assert not np.shares_memory(part, given), name
+        if part.dtype == object:  # no shared element either: writing to it leaves the input alone
+            part.flat[:] = 99
+    assert np.array_equal(given, before)
 
 
 def test_no_result_shares_memory_with_a_one_point_input():
@@ -719,15 +723,7 @@ COONS_ALIAS_CALLS = [
 @pytest.mark.parametrize("exact", [False, True], ids=["floats", "fractions"])
 def test_no_coons_or_tensor_result_shares_memory_with_its_input(name, call, exact):
     M = np.array([[[F(int(x), 3) for x in p] for p in row] for row in np.arange(48).reshape(4, 4, 3)], dtype=object)
-    M = M if exact else M.astype(float)
-    before = M.copy()
-    parts = list(_arrays(call(M)))
-    assert parts, name
-    for part in parts:
-        assert not np.shares_memory(part, M), name
-        if part.dtype == object:  # no shared element either: writing to it leaves the input alone
-            part.flat[:] = 99
-    assert np.array_equal(M, before)
+    _assert_unshared(name, call, M if exact else M.astype(float))
 
 
 def test_coons_data_is_not_changed_through_its_inputs_or_answers():

@@ -668,6 +668,34 @@ def _kernel_state(page, fid: str) -> dict:
     return state
 
 
+def _assert_world_computed(fig, shown: dict, **values) -> None:
+    """Every world source of the 3-D view of ``fig`` in ``shown`` is what ``fig.compute(**values)``
+    gives, and the view paints them as the Python camera does."""
+    from tests.browser.test_view3d import assert_painted
+
+    expected = fig.compute(**values)
+    for name in fig.view.spec.world_names:
+        for column, want in expected[name].items():
+            np.testing.assert_allclose(shown["sources"][name][column], want, rtol=0, atol=1e-9,
+                                       err_msg=f"{name}.{column} after the drag")
+    assert_painted(fig, shown)
+
+
+def _drag_net_point_up(page, wait, fid: str, index: int, z0: float) -> None:
+    """Drag net point ``index`` of the 3-D view of ``fid`` 40 px up on the screen, until its
+    world height (``z0`` before) changes."""
+    xy = _settled_point_xy(page, f"{fid}/drag-plot", f"{fid}/screen/points", index)
+    page.mouse.move(*xy)
+    page.mouse.down()
+    # off at once, farther than BOKEH_MOVE_PX (else a press, see the Farin drag), then up in steps
+    for dy in (BOKEH_MOVE_PX, 16, 22, 28, 34, 40):
+        page.mouse.move(xy[0] + 0.5, xy[1] - dy)
+    page.mouse.up()
+    wait("the dragged height reaches the world net",
+         "([fid, i, z]) => view3dModel(fid + '/net').data.z[i] !== z", 10, arg=[fid, index, z0], polling=100)
+    page.wait_for_timeout(300)  # the last of the drag's updates settles
+
+
 def _one_document(page, names):
     """Every model of ``names`` sits in exactly one Bokeh document (a figure rendered once)."""
     counts = page.evaluate("(names) => names.map(n => Bokeh.documents.filter(d => d.get_model_by_name(n)).length)",
@@ -739,17 +767,7 @@ def test_live_3d_view_camera_drag_and_slider_in_jupyterlab():
         points = turned["sources"]["screen/points"]
         index = next((i for i in (4, 1, 2, 3, 5, 7, 8) if not points["hidden"][i]), None)
         assert index is not None, "the surface hides every net point but the corners at this camera"
-        xy = _settled_point_xy(page, f"{fid}/drag-plot", f"{fid}/screen/points", index)
-        page.mouse.move(*xy)
-        page.mouse.down()
-        # off at once, farther than BOKEH_MOVE_PX (else a press, see the Farin drag), then up in steps
-        for dy in (BOKEH_MOVE_PX, 16, 22, 28, 34, 40):
-            page.mouse.move(xy[0] + 0.5, xy[1] - dy)
-        page.mouse.up()
-        wait("the dragged height reaches the world net",
-             "([fid, i, z]) => view3dModel(fid + '/net').data.z[i] !== z", 10,
-             arg=[fid, index, turned["sources"]["net"]["z"][index]], polling=100)
-        page.wait_for_timeout(300)  # the last of the drag's updates settles
+        _drag_net_point_up(page, wait, fid, index, turned["sources"]["net"]["z"][index])
         dragged = read(fid)
         net_before, net_after = turned["sources"]["net"], dragged["sources"]["net"]
         assert dragged["camera"] == turned["camera"]  # dragging a point does not turn the camera
@@ -765,12 +783,7 @@ def test_live_3d_view_camera_drag_and_slider_in_jupyterlab():
         np.testing.assert_allclose(surface["nx"], -gradient[:, 0], rtol=0, atol=1e-9)
         np.testing.assert_allclose(surface["ny"], -gradient[:, 1], rtol=0, atol=1e-9)
         # ... every world source is what compute() gives for them, and the view paints them
-        expected = patch_fig.compute(heights=heights)
-        for name in patch_fig.view.spec.world_names:
-            for column, values in expected[name].items():
-                np.testing.assert_allclose(dragged["sources"][name][column], values, rtol=0, atol=1e-9,
-                                           err_msg=f"{name}.{column} after the drag")
-        assert_painted(patch_fig, dragged)
+        _assert_world_computed(patch_fig, dragged, heights=heights)
         # the kernel's copy of the figure: the camera and the dragged heights came back from the page
         kernel = _kernel_state(page, fid)
         assert kernel["camera"] == camera1
@@ -957,18 +970,29 @@ def test_live_chapter7_and_8_figures_in_jupyterlab():
 COONS_PAGE = "coons-surfaces.md"
 JOIN_FIGURE = "C9.7-g1-join"
 NET_FIGURE = "C9.8-bezier-net"
+NOTATION_FIGURE = "C9.2-notation"
+RULED_FIGURE = "C9.3-ruled-and-bilinear"
+BLENDING_FIGURE = "C9.4-C9.5-blending"
+TWIST_FIGURE = "C9.6-twist"
 
 
 @pytest.mark.browser
 def test_live_chapter9_figures_in_jupyterlab():
-    """Chapter 9 live, on one JupyterLab page. C9.7: the ipywidgets λ slider one step right; the
+    """Chapter 9 live, on one JupyterLab page; all six figures render, and each is recomputed by
+    the kernel after a change of one of its controls. C9.7: the ipywidgets λ slider one step right; the
     kernel recomputes the second patch A: its points are the bicubic patch (22) of the corner
     matrix built here by hand from C's (A's first column C's second, its third λ times C's
     fourth, the free columns C's second shifted and C's fourth), evaluated with the Hermite
     polynomials written out; the two patches share the seam and the readout says G1. C9.8: a net
     point dragged up in the 3-D view lifts one height; the surface is the double Bernstein sum of
     the new heights (written out here), the view paints it as the Python camera does, and the
-    kernel's copy of the figure holds the new heights."""
+    kernel's copy of the figure holds the new heights. C9.2: the menu set to u0; the marked curve
+    is the patch at v = 0 (Hermite polynomials written out). C9.3: the menu set to the ruled
+    surface; its heights are (1 - v) u0(u) + v u1(u) of the cubic boundaries (Bernstein sums written
+    out). C9.4: the slope-bump slider one step right; the surface is cagd's cubic blended patch of
+    the new data. C9.6: the twist 00_uv slider one step right; the surface is the bicubic patch of
+    the new corner matrix (written out)."""
+    from cagd import coons
     from cagd.plot.figures import coons_surfaces as cs
     from tests.browser.test_view3d import READ, assert_painted
 
@@ -993,8 +1017,9 @@ def test_live_chapter9_figures_in_jupyterlab():
         def read(fid):
             return page.evaluate("p => view3dRead(p)", fid)
 
-        names = [f"{JOIN_FIGURE}/surface", f"{JOIN_FIGURE}/readout", f"{NET_FIGURE}/screen/surface"]
-        wait("the widgets render and BokehJS holds both figures",
+        names = [f"{JOIN_FIGURE}/surface", f"{JOIN_FIGURE}/readout", f"{NET_FIGURE}/screen/surface",
+                 *(f"{f}/surface" for f in (NOTATION_FIGURE, RULED_FIGURE, BLENDING_FIGURE, TWIST_FIGURE))]
+        wait("the widgets render and BokehJS holds all six figures",
              "(names) => !!document.querySelector('.widget-slider') && !!window.Bokeh && !!window.Bokeh.documents"
              " && names.every(n => window.Bokeh.documents.some(d => d.get_model_by_name(n) !== null))",
              60, arg=names, polling=250)
@@ -1026,16 +1051,7 @@ def test_live_chapter9_figures_in_jupyterlab():
         points = first["sources"]["screen/points"]
         index = next((i for i in (5, 6, 9, 10, 1, 2, 4, 8) if not points["hidden"][i]), None)
         assert index is not None, "the surface hides every inner net point at this camera"
-        xy = _settled_point_xy(page, f"{fid}/drag-plot", f"{fid}/screen/points", index)
-        page.mouse.move(*xy)
-        page.mouse.down()
-        for dy in (BOKEH_MOVE_PX, 16, 22, 28, 34, 40):
-            page.mouse.move(xy[0] + 0.5, xy[1] - dy)
-        page.mouse.up()
-        wait("the dragged height reaches the world net",
-             "([fid, i, z]) => view3dModel(fid + '/net').data.z[i] !== z", 10,
-             arg=[fid, index, first["sources"]["net"]["z"][index]], polling=100)
-        page.wait_for_timeout(300)
+        _drag_net_point_up(page, wait, fid, index, first["sources"]["net"]["z"][index])
         dragged = read(fid)
         z_before, z_after = first["sources"]["net"]["z"], dragged["sources"]["net"]["z"]
         moved = [i for i, (a, b) in enumerate(zip(z_before, z_after)) if a != b]
@@ -1044,13 +1060,71 @@ def test_live_chapter9_figures_in_jupyterlab():
         h = np.array(z_after).reshape(4, 4)
         want = np.array([[bernstein_sum(h, u, v) for v in cs.U] for u in cs.U]).ravel()
         np.testing.assert_allclose(dragged["sources"]["surface"]["z"], want, rtol=0, atol=1e-9)
-        expected = net_fig.compute(heights=np.array(z_after))
-        for name in net_fig.view.spec.world_names:
-            for column, values in expected[name].items():
-                np.testing.assert_allclose(dragged["sources"][name][column], values, rtol=0, atol=1e-9,
-                                           err_msg=f"{name}.{column} after the drag")
-        assert_painted(net_fig, dragged)
+        _assert_world_computed(net_fig, dragged, heights=np.array(z_after))
         kernel = _kernel_state(page, fid)
         assert kernel["sources"]["net"]["z"] == z_after
+
+        def changed(fid, name, column, before):  # wait until the kernel has replaced the column
+            wait(f"the kernel's observer updates {fid}/{name}",
+                 "([name, column, old]) => Bokeh.documents.map(d => d.get_model_by_name(name)).filter(m => m)"
+                 ".every(m => JSON.stringify(Array.from(m.data[column])) !== old)", 30,
+                 arg=[f"{fid}/{name}", column, json.dumps(before["sources"][name][column])], polling=100)
+            page.wait_for_timeout(300)  # every source of the same update has arrived
+            return read(fid)
+
+        def choose(fid, option):
+            box = page.locator(".widget-vbox").filter(has=page.locator(".widget-html", has_text=fid))
+            assert box.count() == 1, f"{box.count()} widget boxes carry the caption {fid!r}"
+            select = box.locator(".widget-dropdown select")
+            assert select.count() == 1, f"{select.count()} dropdowns in {fid}"
+            select.scroll_into_view_if_needed(timeout=remaining(10) * 1000)
+            select.select_option(label=option, timeout=remaining(10) * 1000)
+
+        def grid_xyz(source, q):
+            return np.column_stack([source[c] for c in ("x", "y", "z")]).reshape(-1, q, 3)
+
+        def cubic(b, t):  # a cubic Bézier function, the Bernstein sum written out
+            return sum(math.comb(3, i) * t ** i * (1 - t) ** (3 - i) * b[i] for i in range(4))
+
+        # (3) C9.2: the menu set to the curve u0
+        fid = NOTATION_FIGURE
+        before = read(fid)
+        choose(fid, "u0 (v = 0)")
+        shown = changed(fid, "mark", "x", before)
+        mark = np.column_stack([shown["sources"]["mark"][c] for c in ("x", "y", "z")])
+        want = np.array([np.einsum("r,rsd,s->d", hermite(u), cs.NOTATION_MATRIX, hermite(0.0)) for u in cs.EDGE])
+        np.testing.assert_allclose(mark, want, rtol=0, atol=1e-12)
+
+        # (4) C9.3: the menu set to the ruled surface
+        fid = RULED_FIGURE
+        before = read(fid)
+        choose(fid, cs.SURFACES[1])
+        shown = changed(fid, "surface", "z", before)
+        h = cs.RING_HEIGHTS
+        b0, b1 = h[cs.SIDE_INDEX["u0"]], h[cs.SIDE_INDEX["u1"]]
+        want = np.array([[(1 - v) * cubic(b0, u) + v * cubic(b1, u) for v in cs.U] for u in cs.U])
+        np.testing.assert_allclose(grid_xyz(shown["sources"]["surface"], len(cs.U))[..., 2], want, rtol=0,
+                                   atol=1e-12)
+
+        def step(fid, control):  # a slider of the figure one step right; its new value and the new data
+            before = read(fid)
+            _step_right(page, wait, remaining, fid, control.label, control.value,
+                        _readout_near(control.value + control.step))
+            return control.value + control.step, changed(fid, "surface", "z", before)
+
+        # (5) C9.4: the slope bump s one step right: cagd's cubic blended patch of the new data
+        fid = BLENDING_FIGURE
+        s1, shown = step(fid, next(c for c in cs.blending_figure().controls if c.name == "s"))
+        want = coons.cubic_blended(cs.blending_data(s1, 0.0), cs.U, cs.U)
+        np.testing.assert_allclose(grid_xyz(shown["sources"]["surface"], len(cs.U)), want, rtol=0, atol=1e-12)
+
+        # (6) C9.6: the twist 00_uv one step right: the bicubic patch (22) of the new corner matrix
+        fid = TWIST_FIGURE
+        t1, shown = step(fid, next(c for c in cs.twist_figure().controls if c.name == "t00"))
+        Z = cs.TWIST_HEIGHTS.copy()
+        Z[2, 2] = t1  # 00_uv
+        want = np.array([[hermite(u) @ Z @ hermite(v) for v in cs.U] for u in cs.U])
+        np.testing.assert_allclose(grid_xyz(shown["sources"]["surface"], len(cs.U))[..., 2], want, rtol=0,
+                                   atol=1e-12)
 
     _in_jupyterlab(COONS_PAGE, scenario)
