@@ -66,6 +66,7 @@ HIDDEN = style.FADED  # what the surface covers: dashed and faded
 LIGHT = tuple(float(c) for c in np.array([-0.3, 0.35, 0.89]) / np.linalg.norm([-0.3, 0.35, 0.89]))
 AMBIENT = 0.5  # the intensity of a face lit edge-on; 1 for a face that looks at the light
 SIZE = WIDGET_WIDTH  # px: the square view
+MIN_VIEW_WIDTH = 280  # px: narrower than this, the flat plots beside the view wrap under it
 RANGE = 1.04  # the plot shows [-RANGE, RANGE]^2: the unit disc with a margin
 SUBDIVISIONS = 8  # pieces per net edge when telling its visible parts from its hidden ones
 EPSILON = 0.01  # a line point is hidden only when the surface lies this much nearer (unit box)
@@ -439,7 +440,9 @@ class SurfaceView:
         self.layout = column(*([] if not title else [_title(title)]), p, sliders, sizing_mode="stretch_width")
 
     def beside(self, *plots):
-        """The view with flat plots beside it (the domain, say), wrapping under it on a phone."""
+        """The view with flat plots beside it (the domain, say), wrapping under it on a phone:
+        the view keeps at least MIN_VIEW_WIDTH pixels, so on a narrow page the plots go below."""
+        self.layout.min_width = MIN_VIEW_WIDTH
         return row(self.layout, *plots, sizing_mode="stretch_width",
                    stylesheets=[":host { flex-wrap: wrap; column-gap: 16px; align-items: flex-start; }"])
 
