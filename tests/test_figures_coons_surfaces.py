@@ -131,9 +131,9 @@ def test_C9_3_bilinear_patch_meets_all_four_cubics_and_the_ruled_surface_two():
 def test_C9_4_C9_5_curvature_slider_moves_only_the_quintic_patch_and_the_bumps_keep_the_corners():
     fig = cs.blending_figure()
     for blending in cs.BLENDINGS:
-        base = fig.compute(amounts=(1, 0, 0), blending=blending)["surface"]["z"]
-        curved = fig.compute(amounts=(1, 0, 8), blending=blending)["surface"]["z"]
-        sloped = fig.compute(amounts=(1, 1.5, 0), blending=blending)["surface"]["z"]
+        base = fig.compute(amounts=(0, 0), blending=blending)["surface"]["z"]
+        curved = fig.compute(amounts=(0, 8), blending=blending)["surface"]["z"]
+        sloped = fig.compute(amounts=(1.5, 0), blending=blending)["surface"]["z"]
         moved = np.abs(np.asarray(curved) - base).max()
         assert (moved > 1e-2) == (blending == cs.BLENDINGS[1])
         assert np.abs(np.asarray(sloped) - base).max() > 1e-2
@@ -150,8 +150,8 @@ def test_C9_6_twists_keep_the_boundary_and_move_the_inside_by_at_most_16_t_over_
     fig = cs.twist_figure()
     base = grid(fig.compute()["surface"]["z"])
     for k in range(4):
-        amounts = [1.0, 0, 0, 0, 0]
-        amounts[k + 1] = 6.0
+        amounts = [0.0, 0, 0, 0]
+        amounts[k] = 6.0
         z = grid(fig.compute(amounts=amounts)["surface"]["z"])
         d = z - base
         for edge in (d[0], d[-1], d[:, 0], d[:, -1]):

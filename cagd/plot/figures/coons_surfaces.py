@@ -88,9 +88,9 @@ def domain_plot(title: str):
 NOTATION_MATRIX = np.array([
     [[0, 0, 0], [0, 1, 0.3], [0, 1.1, 0.4], [0, 1.1, -0.4]],
     [[1, 0, 0.3], [1.1, 1.1, 0.6], [0.1, 1.2, 0.2], [-0.2, 1, -0.6]],
-    [[1.2, -0.2, 0.6], [1, 0.2, 0.2], [0.5, 0, 0], [0, 0, 0]],
-    [[0.8, 0.2, -0.8], [1.2, -0.1, -0.3], [0, 0, 0], [-0.5, 0, 0]],
-])
+    [[1.2, -0.2, 0.6], [1, 0.2, 0.2], [0.4, 0, 1.2], [0, 0.4, -1.2]],
+    [[0.8, 0.2, -0.8], [1.2, -0.1, -0.3], [0, -0.4, -1.2], [-0.4, 0, 1.2]],
+])  # the twists (lower right block) are large enough to be seen as spikes
 NOTATION_ITEMS = {
     "u0 (v = 0)": "u0 = r(u, 0): the boundary curve on the side v = 0 of the square, a function of u",
     "u1 (v = 1)": "u1 = r(u, 1): the boundary curve on the side v = 1",
@@ -354,29 +354,32 @@ def slope_spikes(data: coons.CoonsData) -> np.ndarray:
 @register("C9.4-C9.5-blending")
 def blending_figure(blending: str = BLENDINGS[0]):
     """C9.4, C9.5: patches with given boundaries, slopes (cubic blending) and curvatures (quintic)."""
+    # without bumps the data are those of the bilinear patch, which both blendings reproduce:
+    # one base surface, and the bumps add what is linear in (s, c)
+    base = blending_surface(0.0, 0.0, BLENDINGS[0])
+
     def build(amounts, blending):
         a = np.asarray(amounts, dtype=float)
-        base = blending_surface(0.0, 0.0, blending)
-        out = [base["z"] * a[0], base["nx"] * a[0], base["ny"] * a[0]]
-        for k, (s, c) in enumerate(((1.0, 0.0), (0.0, 1.0)), start=1):
+        out = [np.zeros(len(base[col])) for col in ("z", "nx", "ny")]
+        for k, (s, c) in enumerate(((1.0, 0.0), (0.0, 1.0))):
             moved = blending_surface(s, c, blending)
             out = [o + a[k] * (moved[col] - base[col]) for o, col in zip(out, ("z", "nx", "ny"))]
         return out
 
-    maps_by = {b: _unit_columns(lambda e, b=b: build(e, b), 3) for b in BLENDINGS}
+    maps_by = {b: _unit_columns(lambda e, b=b: build(e, b), 2) for b in BLENDINGS}
     spikes = [slope_spikes(blending_data(*sc)) for sc in ((0.0, 0.0), (1.0, 0.0))]
-    SPIKES = np.column_stack([spikes[0][:, 2], spikes[1][:, 2] - spikes[0][:, 2], np.zeros(len(spikes[0]))])
+    SPIKES = np.column_stack([spikes[1][:, 2] - spikes[0][:, 2], np.zeros(len(spikes[0]))])
     boundary = polyline(ring_boundary(blending_data(0.0, 0.0)))
 
-    def compute(amounts=(1.0, 0.0, 0.0), blending=BLENDINGS[0]):
-        _, s, c = (float(x) for x in amounts)
+    def compute(amounts=(0.0, 0.0), blending=BLENDINGS[0]):
+        s, c = (float(x) for x in amounts)
         data = blending_data(s, c)
         return {"surface": blending_surface(s, c, blending), "boundary": boundary,
-                "slopes": polyline(slope_spikes(data)), "data": {"z": np.array([1.0, s, c])}}
+                "slopes": polyline(slope_spikes(data)), "data": {"z": np.array([s, c])}}
 
     controls = [Choice("blending", "blending", BLENDINGS, blending),
-                ColumnSlider("s", "slope bump s", -2, 2, 0.5, 0.0, column="z", index=1),
-                ColumnSlider("c", "curvature bump c", -16, 16, 4, 0.0, column="z", index=2)]
+                ColumnSlider("s", "slope bump s", -2, 2, 0.5, 0.0, column="z", index=0),
+                ColumnSlider("c", "curvature bump c", -16, 16, 4, 0.0, column="z", index=1)]
     fig = Figure("C9.4-C9.5-blending", compute, controls,
                  caption="The boundary curves of the previous figure (blue) with boundary slopes and curvatures "
                          "given across them. The slider s adds a bump to the four boundary slopes (the vermilion "
@@ -397,8 +400,8 @@ def blending_figure(blending: str = BLENDINGS[0]):
         return lambda blending: maps_by[blending][k]
 
     fig.draggable(None, "data", {"amounts": "z"}, pinned=(), maps=[
-        LinearMap("surface", "z", matrix(0), input="z"), LinearMap("surface", "nx", matrix(1), input="z"),
-        LinearMap("surface", "ny", matrix(2), input="z"), LinearMap("slopes", "z", SPIKES, input="z")])
+        LinearMap("surface", col, matrix(k), input="z", offset=base[col]) for k, col in enumerate(("z", "nx", "ny"))
+    ] + [LinearMap("slopes", "z", SPIKES, input="z", offset=spikes[0][:, 2])])
     fig.layout = view.layout
     fig.layout.tags = [fig.source("data")]  # keeps the hidden data source in the document
     fig.view = view
@@ -442,32 +445,30 @@ def twist_figure():
         M = twist_matrix(twists)
         return surface_columns(coons.bicubic(M, U, U), coons.bicubic_normal(M, U, U)), M
 
-    def build(amounts):
-        a = np.asarray(amounts, dtype=float)
-        (s0, M0) = parts([0, 0, 0, 0])
-        out = [a[0] * s0["z"], a[0] * s0["nx"], a[0] * s0["ny"], a[0] * midlines(M0)[:, 2]]
+    s0, M0 = parts([0, 0, 0, 0])
+    base = (s0["z"], s0["nx"], s0["ny"], midlines(M0)[:, 2])  # the patch without twists
+
+    def build(twists):  # what the twists add: linear in them
+        out = [np.zeros(len(b)) for b in base]
         for k in range(4):
-            t = [0.0] * 4
-            t[k] = 1.0
-            s1, M1 = parts(t)
-            out = [o + a[k + 1] * (n - b) for o, n, b in zip(
-                out, (s1["z"], s1["nx"], s1["ny"], midlines(M1)[:, 2]),
-                (s0["z"], s0["nx"], s0["ny"], midlines(M0)[:, 2]))]
+            s1, M1 = parts(np.eye(4)[k])
+            out = [o + twists[k] * (n - b) for o, n, b in zip(out, (s1["z"], s1["nx"], s1["ny"], midlines(M1)[:, 2]),
+                                                               base)]
         return out
 
-    Z, NX, NY, MID = _unit_columns(build, 5)
+    Z, NX, NY, MID = _unit_columns(build, 4)
     flat = twist_matrix([0, 0, 0, 0])
     boundary = np.vstack([coons.bicubic(flat, EDGE, [0.0])[:, 0], coons.bicubic(flat, [1.0], EDGE)[0],
                           coons.bicubic(flat, EDGE, [1.0])[::-1, 0], coons.bicubic(flat, [0.0], EDGE)[0, ::-1]])
     reference = polyline(midlines(flat))
 
-    def compute(amounts=(1.0, 0.0, 0.0, 0.0, 0.0)):
-        twists = [float(x) for x in amounts[1:]]
+    def compute(amounts=(0.0, 0.0, 0.0, 0.0)):
+        twists = [float(x) for x in amounts]
         surface, M = parts(twists)
         return {"surface": surface, "boundary": polyline(boundary), "midlines": polyline(midlines(M)),
-                "midlines without twist": reference, "data": {"z": np.array([1.0, *twists])}}
+                "midlines without twist": reference, "data": {"z": np.array(twists)}}
 
-    controls = [ColumnSlider(f"t{name}", f"twist {name}_uv (height)", -6, 6, 2, 0.0, column="z", index=k + 1)
+    controls = [ColumnSlider(f"t{name}", f"twist {name}_uv (height)", -6, 6, 2, 0.0, column="z", index=k)
                 for k, (_, _, name) in enumerate(TWISTS)]
     fig = Figure("C9.6-twist", compute, controls,
                  caption="The bicubic patch (22) of a corner-information matrix (Chang's fig. 9.2): the corner "
@@ -484,8 +485,8 @@ def twist_figure():
                                        "midlines": MARK},
                                bounds=((0, 1), (0, 1), (-0.6, 1.0)), **CAMERA, title="a bicubic patch and its twists")
     fig.draggable(None, "data", {"amounts": "z"}, pinned=(), maps=[
-        LinearMap("surface", "z", Z, input="z"), LinearMap("surface", "nx", NX, input="z"),
-        LinearMap("surface", "ny", NY, input="z"), LinearMap("midlines", "z", MID, input="z")])
+        LinearMap(target, col, matrix, input="z", offset=offset) for (target, col), matrix, offset in zip(
+            (("surface", "z"), ("surface", "nx"), ("surface", "ny"), ("midlines", "z")), (Z, NX, NY, MID), base)])
     fig.layout = view.layout
     fig.layout.tags = [fig.source("data")]
     fig.view = view
@@ -501,6 +502,7 @@ JOINS = ["G1: column 3 of A = λ × column 4 of C", "broken: a₁₃ tilted"]
 SEAM = np.array([0.15, 0.5, 0.85])
 PLANE_SIZE = 0.12
 NORMAL_SIZE = 0.3
+JOIN_CAMERA = dict(azimuth=-75, elevation=35)  # the seam runs across the view
 
 
 def join_matrices(lam: float, join: str) -> tuple[np.ndarray, np.ndarray]:
@@ -580,7 +582,7 @@ def g1_join_figure(lam: float = 1.0, join: str = JOINS[0]):
                                curves={"seam": style.POLYGON, "tangent planes of C": style.CURVE,
                                        "tangent planes of A": MARK, "normals of C": style.CURVE,
                                        "normals of A": MARK},
-                               bounds=((0, 1), (0, 2.2), (-0.8, 1.2)), **CAMERA, title="a G1 join")
+                               bounds=((0, 1), (0, 2.2), (-0.8, 1.2)), **JOIN_CAMERA, title="a G1 join")
     fig.layout = fig.with_readout("readout", view.layout)
     fig.view = view
     return fig
