@@ -501,6 +501,14 @@ def test_C9_3_exercise_straight_sides_give_the_bilinear_surface_a_hyperbolic_par
 # ---------------------------------------------------------------------------------------------
 
 
+def test_C9_8_the_cubic_hermite_basis_in_bernstein_form():
+    # F0 = B0 + B1, F1 = B2 + B3, G0 = B1/3, G1 = -B2/3 (the rows of H), at random rational t
+    for x in random_fractions(6, 119):
+        b = [bern(3, i, x) for i in range(4)]
+        assert [power(CUBIC[name], x) for name in ("F0", "F1", "G0", "G1")] == [b[0] + b[1], b[2] + b[3], b[1] / 3,
+                                                                             -b[2] / 3]
+
+
 def test_C9_8_the_bezier_form_of_a_bicubic_patch_reproduces_it_and_has_a_net():
     M = random_corner_matrix(120)
     net = tensor.from_hermite(M)
