@@ -89,10 +89,11 @@ def test_drag_maps_agree_with_compute(fid):
             data = dict(points, **moved)
             expected = fig.compute(**dict(zip(names, combo)), **fig.drag_values(data))
             for m in fig.drag.maps:
-                matrix = fig.map_matrices(m)[combo_index if callable(m.matrix) else 0]
+                frame = combo_index if callable(m.matrix) or callable(m.offset) else 0
+                matrix = fig.map_matrices(m)[frame]
                 v = np.asarray(data[m.input], float)
                 if m.weights is None:
-                    got = matrix @ v + fig.map_offset(m, matrix)
+                    got = matrix @ v + fig.map_offset(m, matrix, dict(zip(names, combo)))
                 else:
                     w = np.asarray(data[m.weights], float)
                     got = (matrix @ (w * v)) / (matrix @ w)

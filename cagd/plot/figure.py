@@ -227,7 +227,8 @@ class LinearMap:
     ``(matrix @ (w * points[input])) / (matrix @ w)``, ``w = points[weights]`` (a rational
     curve is linear in homogeneous coordinates: one division). ``matrix`` is an array from
     ``cagd``, or a function of the figure's frame-control values returning one, when the map
-    depends on a slider (the de Casteljau levels at t, say).
+    depends on a slider (the de Casteljau levels at t, say); so is ``offset`` (a surface that
+    a menu chooses, to which the dragged values add).
     """
 
     target: str
@@ -235,7 +236,7 @@ class LinearMap:
     matrix: object
     input: str = "y"
     weights: str | None = None
-    offset: object = None  # a constant vector added (polynomial maps only)
+    offset: object = None  # a vector added, or a function of the frame values (polynomial maps only)
 
     def __post_init__(self):
         if self.offset is not None and self.weights is not None:
@@ -458,20 +459,26 @@ class Figure:
         return column(div, layout, sizing_mode="stretch_width")
 
     # -- what both renderers send to the browser -------------------------------------------------
+    def map_frames(self, m: LinearMap, values: dict | None = None) -> list[dict]:
+        """The frame values a map's matrix and offset depend on: one dict per frame of the frame
+        controls (row-major), or ``values`` alone (live mode, where a control may take any
+        value); ``[{}]`` for a map that does not depend on them."""
+        if not (callable(m.matrix) or callable(m.offset)):
+            return [{}]
+        return [values] if values is not None else list(self.frame_values())
+
     def map_matrices(self, m: LinearMap, values: dict | None = None) -> list[np.ndarray]:
-        """The matrices of one map: one per frame of the frame controls (row-major), or the one
-        for ``values`` (live mode, where a control may take any value)."""
-        if not callable(m.matrix):
-            return [np.asarray(m.matrix, dtype=float)]
-        if values is not None:
-            return [np.asarray(m.matrix(**values), dtype=float)]
-        return [np.asarray(m.matrix(**v), dtype=float) for v in self.frame_values()]
+        """The matrices of one map, one per entry of :meth:`map_frames`."""
+        return [np.asarray(m.matrix(**v) if callable(m.matrix) else m.matrix, dtype=float)
+                for v in self.map_frames(m, values)]
 
     @staticmethod
-    def map_offset(m: LinearMap, matrix: np.ndarray) -> np.ndarray:
+    def map_offset(m: LinearMap, matrix: np.ndarray, values: dict | None = None) -> np.ndarray:
+        """The offset of a map for a matrix (a function of the frame ``values`` if callable)."""
         if m.offset is None:
             return np.zeros(matrix.shape[0])
-        return np.broadcast_to(np.asarray(m.offset, dtype=float), (matrix.shape[0],)).copy()
+        offset = m.offset(**values) if callable(m.offset) else m.offset
+        return np.broadcast_to(np.asarray(offset, dtype=float), (matrix.shape[0],)).copy()
 
     def matrix_sets(self, values: dict | None = None) -> tuple[list, list[int]]:
         """The drag maps' matrices as the browser reads them, and for each map its set.
@@ -485,8 +492,8 @@ class Figure:
             key = (id(m.matrix), None if m.offset is None else id(m.offset))
             if key not in index_of:
                 index_of[key] = len(sets)
-                sets.append([[a.ravel(), a.shape[0], a.shape[1], self.map_offset(m, a)]
-                             for a in self.map_matrices(m, values)])
+                sets.append([[a.ravel(), a.shape[0], a.shape[1], self.map_offset(m, a, v)]
+                             for a, v in zip(self.map_matrices(m, values), self.map_frames(m, values))])
             which.append(index_of[key])
         return sets, which
 
