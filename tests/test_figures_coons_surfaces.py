@@ -81,7 +81,7 @@ def test_the_maps_the_browser_multiplies_give_computes_values(builder):
             expected = fig.compute(**values, **fig.drag_values(data))
             for m in fig.drag.maps:
                 matrix = fig.map_matrices(m, values)[0]
-                got = matrix @ np.asarray(data[m.input], dtype=float) + fig.map_offset(m, matrix)
+                got = matrix @ np.asarray(data[m.input], dtype=float) + fig.map_offset(m, matrix, values)
                 np.testing.assert_allclose(got, expected[m.target][m.column], atol=1e-12,
                                            err_msg=f"{fig.id} {m.target}.{m.column} at {values}")
 

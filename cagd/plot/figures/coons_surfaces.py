@@ -354,12 +354,12 @@ def slope_spikes(data: coons.CoonsData) -> np.ndarray:
 @register("C9.4-C9.5-blending")
 def blending_figure(blending: str = BLENDINGS[0]):
     """C9.4, C9.5: patches with given boundaries, slopes (cubic blending) and curvatures (quintic)."""
-    # without bumps the data are those of the bilinear patch, which both blendings reproduce:
-    # one base surface, and the bumps add what is linear in (s, c)
-    base = blending_surface(0.0, 0.0, BLENDINGS[0])
+    # the patch without bumps (of each blending), to which the bumps add what is linear in (s, c)
+    bases = {b: blending_surface(0.0, 0.0, b) for b in BLENDINGS}
 
     def build(amounts, blending):
         a = np.asarray(amounts, dtype=float)
+        base = bases[blending]
         out = [np.zeros(len(base[col])) for col in ("z", "nx", "ny")]
         for k, (s, c) in enumerate(((1.0, 0.0), (0.0, 1.0))):
             moved = blending_surface(s, c, blending)
@@ -400,8 +400,8 @@ def blending_figure(blending: str = BLENDINGS[0]):
         return lambda blending: maps_by[blending][k]
 
     fig.draggable(None, "data", {"amounts": "z"}, pinned=(), maps=[
-        LinearMap("surface", col, matrix(k), input="z", offset=base[col]) for k, col in enumerate(("z", "nx", "ny"))
-    ] + [LinearMap("slopes", "z", SPIKES, input="z", offset=spikes[0][:, 2])])
+        LinearMap("surface", col, matrix(k), input="z", offset=lambda blending, col=col: bases[blending][col])
+        for k, col in enumerate(("z", "nx", "ny"))] + [LinearMap("slopes", "z", SPIKES, input="z", offset=spikes[0][:, 2])])
     fig.layout = view.layout
     fig.layout.tags = [fig.source("data")]  # keeps the hidden data source in the document
     fig.view = view
