@@ -1,5 +1,5 @@
-"""Hostile input for every public function of cagd.curves, cagd.planar, cagd.splines, cagd.circle
-and cagd.ph.
+"""Hostile input for every public function of cagd.curves, cagd.planar, cagd.splines, cagd.circle,
+cagd.ph, cagd.coons and cagd.tensor.
 
 For each argument of each function (the table :data:`ARGUMENTS`) a list of bad values of its
 kind (control points, a real number, a positive number, a tolerance, a count, a flag, an array
@@ -25,7 +25,7 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from cagd import circle, curves, ph, planar, splines
+from cagd import circle, coons, curves, ph, planar, splines, tensor
 
 F = Fraction
 NAN, INF = float("nan"), float("inf")
@@ -48,6 +48,23 @@ P_JOIN = np.array([[0.0, 0.0], [1.0, 1.0], [2.0, 1.0]])
 Q_JOIN = np.array([[2.0, 1.0], [4.0, 1.0], [5.0, 2.0]])  # GC1, not C1
 SEGMENTS = [ARCH, np.array([[4.0, 0.0], [5.0, -2.0], [5.0, -6.0], [9.0, 1.0]])]
 KNOTS = [0.0, 1.0, 2.0]
+
+
+#: a bicubic patch (its corner-information matrix), its boundary data, a line, a bicubic net
+CORNER = np.arange(48, dtype=float).reshape(4, 4, 3) / 10
+DATA1 = coons.bicubic_data(CORNER)
+SIDES = {s: [DATA1[s], DATA1[s + ("_v" if s[0] == "u" else "_u")]] for s in ("u0", "u1", "0v", "1v")}
+NET = np.arange(48, dtype=float).reshape(4, 4, 3) / 7 + np.eye(4)[:, :, None] * [0, 0, 1]
+
+
+def net_data(net, order: int) -> coons.CoonsData:
+    """The boundary data up to this order of the tensor-product patch of ``net`` (compatible)."""
+    d = [[tensor.derivative(net, 0, j), tensor.derivative(net, j, 0)] for j in range(order + 1)]
+    return coons.CoonsData([dv[:, 0] for dv, _ in d], [dv[:, -1] for dv, _ in d], [du[0] for _, du in d],
+                           [du[-1] for _, du in d])
+
+
+DATA2 = net_data(NET, 2)
 
 
 def fracs(rows) -> np.ndarray:
@@ -150,6 +167,41 @@ CALLS = {
             ph.good_hermite_quintic(p0, p1, d0, d1)
         ),
     },
+    coons: {
+        "hermite_coefficients": lambda order=2: coons.hermite_coefficients(order),
+        "hermite_basis": lambda order=1, t=0.3, derivative=1: coons.hermite_basis(order, t, derivative),
+        "plane": lambda a=(1, 0, 0), b=(0, 1, 0), c=(0, 0, 1), u=0.3, v=0.4: coons.plane(a, b, c, u, v),
+        "sphere": lambda u=0.3, v=0.4: coons.sphere(u, v),
+        "sphere_partials": lambda u=0.3, v=0.4: coons.sphere_partials(u, v),
+        "normal": lambda r_u=(1, 0, 0), r_v=(0, 1, 0): coons.normal(r_u, r_v),
+        "CoonsData": lambda u0=SIDES["u0"], u1=SIDES["u1"], v0=SIDES["0v"], v1=SIDES["1v"], tol=1e-9: coons.CoonsData(
+            u0, u1, v0, v1, tol=tol),
+        "ruled": lambda u0=ARCH, u1=ZIGZAG, u=0.3, v=0.4: coons.ruled(u0, u1, u, v),
+        "blended": lambda data=DATA1, u=0.3, v=0.4, order=1, du=1, dv=0: coons.blended(data, u, v, order, du=du, dv=dv),
+        "blended_matrix": lambda data=DATA1, u=0.3, v=0.4, order=1: coons.blended_matrix(data, u, v, order),
+        "boundary_matrix": lambda data=DATA1, u=0.3, v=0.4, order=1: coons.boundary_matrix(data, u, v, order),
+        "bilinear": lambda data=DATA1, u=0.3, v=0.4: coons.bilinear(data, u, v),
+        "bilinear_matrix": lambda data=DATA1, u=0.3, v=0.4: coons.bilinear_matrix(data, u, v),
+        "cubic_blended": lambda data=DATA1, u=0.3, v=0.4: coons.cubic_blended(data, u, v),
+        "cubic_matrix": lambda data=DATA1, u=0.3, v=0.4: coons.cubic_matrix(data, u, v),
+        "quintic_blended": lambda data=DATA2, u=0.3, v=0.4: coons.quintic_blended(data, u, v),
+        "quintic_matrix": lambda data=DATA2, u=0.3, v=0.4: coons.quintic_matrix(data, u, v),
+        "corner_matrix": lambda data=DATA1, order=1: coons.corner_matrix(data, order),
+        "bicubic": lambda M=CORNER, u=0.3, v=0.4, du=0, dv=1: coons.bicubic(M, u, v, du=du, dv=dv),
+        "bicubic_normal": lambda M=CORNER, u=0.3, v=0.4: coons.bicubic_normal(M, u, v),
+        "bicubic_data": lambda M=CORNER: coons.bicubic_data(M),
+        "g1_join": lambda M=CORNER, lam=0.5, free=np.zeros((4, 2, 3)): coons.g1_join(M, lam, free),
+    },
+    tensor: {
+        "evaluate": lambda net=NET, u=0.3, v=0.4: tensor.evaluate(net, u, v),
+        "de_casteljau": lambda net=NET, u=0.3, v=0.4: tensor.de_casteljau(net, u, v),
+        "elevate": lambda net=NET, times_u=1, times_v=2: tensor.elevate(net, times_u, times_v),
+        "derivative": lambda net=NET, du=1, dv=1: tensor.derivative(net, du, dv),
+        "normal": lambda net=NET, u=0.3, v=0.4: tensor.normal(net, u, v),
+        "weights": lambda m=3, n=2, u=0.3, v=0.4: tensor.weights(m, n, u, v),
+        "from_hermite": lambda M=CORNER: tensor.from_hermite(M),
+        "to_hermite": lambda net=NET: tensor.to_hermite(net),
+    },
 }
 
 #: public names that are not functions (classes of results, constants)
@@ -170,12 +222,19 @@ KIND = {
     "tol": "tolerance", "rtol": "tolerance", "atol": "tolerance",
     "order": "count", "depth": "count", "times": "count", "n": "count", "samples": "count", "r": "count",
     "m": "count or None", "all_real": "flag", "segments": "segments", "knots": "knots", "method": "method",
+    "v": "parameters", "du": "count", "dv": "count", "derivative": "count", "times_u": "count", "times_v": "count",
+    "net": "net", "M": "corner matrix", "data": "coons data", "free": "free", "r_u": "vector", "r_v": "vector",
+    "c": "vector", "u0": "points", "u1": "points", "v0": "sides", "v1": "sides",
 }
 #: ... but for these
 KIND_HERE = {
     ("restrict", "a"): "real", ("classify", "lam"): "positive", ("classify", "mu"): "positive",
     ("cusp_curve", "lam"): "parameters",
     ("control_points", "p0"): "point or None", ("evaluate", "p0"): "point or None",  # None: the origin
+    ("plane", "a"): "vector", ("plane", "b"): "vector", ("CoonsData", "u0"): "sides", ("CoonsData", "u1"): "sides",
+    ("blended", "order"): "count or None", ("blended_matrix", "order"): "count or None",
+    ("boundary_matrix", "order"): "count or None", ("g1_join", "lam"): "positive",
+    ("de_casteljau", "u"): "real", ("de_casteljau", "v"): "real", ("weights", "m"): "count",
 }
 
 
@@ -230,6 +289,28 @@ BAD_VALUES = {
     ],
     "name": [],  # the name errors are given under (any string)
 }
+BAD_VALUES.update({
+    "net": [
+        (np.zeros(4), ValueError), ([[NAN, 0.0], [0.0, 0.0]], ValueError), (np.zeros((0, 2)), ValueError),
+        (np.zeros((2, 2, 2, 2)), ValueError), ("abc", TypeError), (None, TypeError),
+        ([[True, False], [False, True]], TypeError),
+    ],
+    "corner matrix": [
+        (np.zeros((3, 4, 3)), ValueError), (np.full((4, 4, 3), NAN), ValueError), (np.zeros((4, 4, 0)), ValueError),
+        (np.zeros(4), ValueError), ("abc", TypeError), (None, TypeError),
+    ],
+    "coons data": [(None, TypeError), ([1, 2], TypeError), ("abc", TypeError), (np.zeros((4, 4, 3)), TypeError)],
+    "sides": [
+        (None, TypeError), ("abc", TypeError), (np.zeros((2, 3)), TypeError), ([], TypeError),
+        ([[[NAN, 0.0, 0.0], [1.0, 1.0, 1.0]]], ValueError), ([[[True, False, True]]], TypeError),
+    ],
+    "vector": [
+        ([1.0, 2.0], ValueError), ([NAN, 0.0, 0.0], ValueError), ("abc", TypeError), (None, TypeError),
+        ([True, False, True], TypeError),
+    ],
+    "free": [(np.zeros((4, 3, 3)), ValueError), (np.full((4, 2, 3), NAN), ValueError), ("abc", TypeError),
+             ([[True]], TypeError)],
+})
 BAD_VALUES["positive"] = BAD_VALUES["real"] + [
     (0.0, ValueError), (-1.0, ValueError), (0, ValueError), (F(-1, 2), ValueError),
 ]
@@ -247,21 +328,21 @@ def _public_functions(module) -> set[str]:
     return set(module.__all__) - NOT_FUNCTIONS.get(module, set())
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph, coons, tensor], ids=lambda m: m.__name__)
 def test_every_public_name_is_in_the_table(module):
     # a new public function must come with its good call in CALLS
     assert set(CALLS[module]) == _public_functions(module)
     assert NOT_FUNCTIONS.get(module, set()) <= set(module.__all__)
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph, coons, tensor], ids=lambda m: m.__name__)
 def test_every_argument_of_every_function_has_a_kind(module):
     for func, call in CALLS[module].items():
         assert list(inspect.signature(call).parameters) == _signature(module, func), func  # each can be replaced
     assert [(f, arg) for m, f, arg, kind in ARGUMENTS if m is module and kind not in BAD_VALUES] == []
 
 
-@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph], ids=lambda m: m.__name__)
+@pytest.mark.parametrize("module", [curves, planar, splines, circle, ph, coons, tensor], ids=lambda m: m.__name__)
 def test_the_good_calls_work(module):
     for func, call in CALLS[module].items():
         call()  # raises if the table's good input is not good
@@ -584,15 +665,19 @@ ALIAS_CALLS = [
 def test_no_result_shares_memory_with_its_input(name, call, exact):
     for rows in ([[0, 0], [1, 2], [3, 2], [4, 0]], [[0, 0], [2, 1]]):
         points = fracs(rows) if exact else np.array(rows, dtype=float)
-        before = points.copy()
-        result = call(points)
-        parts = list(_arrays(result))
-        assert parts, name
-        for part in parts:
-            assert not np.shares_memory(part, points), name
-            if part.dtype == object:  # no shared element either: writing to it leaves the input alone
-                part.flat[:] = 99
-        assert np.array_equal(points, before)
+        _assert_unshared(name, call, points)
+
+
+def _assert_unshared(name, call, given):
+    """``call(given)`` returns arrays that share no memory and no element with ``given``."""
+    before = given.copy()
+    parts = list(_arrays(call(given)))
+    assert parts, name
+    for part in parts:
+        assert not np.shares_memory(part, given), name
+        if part.dtype == object:  # no shared element either: writing to it leaves the input alone
+            part.flat[:] = 99
+    assert np.array_equal(given, before)
 
 
 def test_no_result_shares_memory_with_a_one_point_input():
@@ -699,3 +784,110 @@ def test_S0_scale_free_answers_do_not_depend_on_the_scale_of_w(s):
     assert math.isclose(ph.rotation_index(big), ph.rotation_index(PH_W), rel_tol=1e-12)
     np.testing.assert_allclose(ph.curvature(big, t) * s * s, ph.curvature(PH_W, t), rtol=1e-12)
     assert math.isclose(ph.bending_energy(big) * s * s, ph.bending_energy(PH_W), rel_tol=1e-12)
+
+
+# cagd.coons and cagd.tensor: huge grids, overflow, no shared memory
+# ---------------------------------------------------------------------------------------------
+
+#: a corner matrix whose entries alternate in sign near the float limit: differences overflow
+ALTERNATING = np.where(np.indices((4, 4, 3)).sum(axis=0) % 2 == 0, 1.0, -1.0) * 1.7e308
+LINE_DATA = coons.CoonsData([[[0.0], [1.0]]], [[[1.0], [2.0]]], [[[0.0], [1.0]]], [[[1.0], [2.0]]])
+
+
+def test_coons_and_tensor_refuse_huge_grids_before_allocation():
+    fine = np.linspace(0, 1, 1001)  # 1001^2 grid points: above the limit of 10^6
+    for call in (lambda: coons.bicubic(CORNER, fine, fine), lambda: coons.blended(DATA1, fine, fine),
+                 lambda: coons.plane((1, 0, 0), (0, 1, 0), (0, 0, 0), fine, fine), lambda: coons.sphere(fine, fine),
+                 lambda: tensor.evaluate(NET, fine, fine), lambda: tensor.weights(3, 3, fine, fine)):
+        with pytest.raises(ValueError, match=r"^u and v asks for a result of 1e\+06 grid points"):
+            call()
+    # the matrix forms build a bordered matrix at every point: a lower cap
+    t = np.linspace(0, 1, 51)
+    with pytest.raises(ValueError, match=r"^u and v asks for a result of 2.6e\+03 grid points"):
+        coons.cubic_matrix(DATA1, t, t)
+    assert coons.cubic_matrix(DATA1, t[:50], t[:50]).shape == (50, 50, 3)
+    # few grid points but many coordinates each
+    wide = np.zeros((2, 2, 10**5))
+    with pytest.raises(ValueError, match=r"^u and v asks for a result of .* coordinates"):
+        tensor.evaluate(wide, t, t[:20])
+    with pytest.raises(ValueError, match=r"^times_u and times_v asks for a result"):
+        tensor.elevate(np.zeros((2, 2, 1)), 10**4, 10**4)
+
+
+@pytest.mark.parametrize(
+    "call, names",
+    [
+        (lambda: coons.hermite_basis(1, 1e200), "t"),
+        (lambda: coons.plane((1e308, 0, 0), (1e308, 0, 0), (0, 0, 0), 1.5, 1.5), "a, b, c, u and v"),
+        (lambda: coons.normal((1e200, 1e200, 0), (0, 1e200, 1e200)), "r_u and r_v"),
+        (lambda: coons.CoonsData([[[-1.7e308], [1.7e308]], [[0.0], [0.0]]], [[[1e308], [1e308]], [[0.0], [0.0]]],
+                                 [[[-1.7e308], [1e308]], [[0.0], [0.0]]], [[[1.7e308], [1e308]], [[0.0], [0.0]]]),
+         "u0, u1, v0, v1"),
+        (lambda: coons.ruled([[1e308]], [[-1e308]], 0.5, 3.0), "u0, u1, u and v"),
+        (lambda: coons.bilinear(LINE_DATA, 1e155, 1e155), "data, u and v"),
+        (lambda: coons.blended(DATA1, 1e120, 1e120), "data, u and v"),
+        (lambda: coons.blended_matrix(DATA1, 1e120, 0.5), "data, u and v"),
+        (lambda: coons.boundary_matrix(DATA1, 1e120, 0.5), "data, u and v"),
+        (lambda: coons.quintic_blended(DATA2, 0.5, 1e80), "data, u and v"),
+        (lambda: coons.bicubic(CORNER * 1e307, 3.0, 3.0), "M, u and v"),
+        (lambda: coons.bicubic(CORNER, 1e200, 0.5), "M, u and v"),
+        (lambda: coons.bicubic_normal(CORNER * 1e200, 0.5, 0.5), "M, u and v"),
+        (lambda: coons.bicubic_data(ALTERNATING), "M"),
+        (lambda: coons.g1_join(CORNER * 1e307, 1e10), "M and lam"),
+        (lambda: coons.g1_join(ALTERNATING, 1), "M"),
+        (lambda: tensor.evaluate(NET * 1e306, 5.0, 5.0), "net, u and v"),
+        (lambda: tensor.de_casteljau(NET * 1e306, 5.0, 5.0), "net, u and v"),
+        (lambda: tensor.derivative(ALTERNATING, 0, 2), "net"),
+        (lambda: tensor.normal(NET * 1e200, 0.5, 0.5), "net, u and v"),
+        (lambda: tensor.weights(3, 3, 1e200, 0.5), "u and v"),
+        (lambda: tensor.from_hermite(ALTERNATING), "M"),
+        (lambda: tensor.to_hermite(ALTERNATING), "net"),
+    ],
+)
+def test_coons_and_tensor_results_beyond_the_float_range_are_refused(call, names):
+    with pytest.raises(ValueError, match="^" + re.escape(names) + ": the result overflows the float range"):
+        call()
+
+
+def test_coons_and_tensor_keep_extreme_but_finite_results():
+    # convex combinations of huge points stay finite: no false alarm
+    big = np.full((4, 4, 3), 1.7e308)
+    assert np.all(tensor.evaluate(big, [0.0, 0.5, 1.0], 0.5) == 1.7e308)
+    np.testing.assert_allclose(tensor.elevate(big, 2, 1), np.full((6, 5, 3), 1.7e308), rtol=1e-15)
+    tiny = CORNER * 1e-300  # the bicubic patch and its Bézier form scale as the data
+    np.testing.assert_allclose(coons.bicubic(tiny, 0.3, 0.6) / 1e-300, coons.bicubic(CORNER, 0.3, 0.6), rtol=1e-12)
+    np.testing.assert_allclose(tensor.from_hermite(tiny) / 1e-300, tensor.from_hermite(CORNER), rtol=1e-12,
+                               atol=1e-12 * np.abs(CORNER).max())  # entries near 0 come from cancellation
+
+
+COONS_ALIAS_CALLS = [
+    ("plane", lambda M: coons.plane(M[0, 0], M[0, 1], M[0, 2], 0.0, 0.0)),
+    ("normal", lambda M: coons.normal(M, M)),
+    ("ruled", lambda M: coons.ruled(M[0], M[1], 0.0, 0.0)),
+    ("bicubic", lambda M: coons.bicubic(M, 0, 0)),
+    ("bicubic_data", lambda M: coons.bicubic_data(M).sides["u0"]),
+    ("corner_matrix", lambda M: coons.corner_matrix(coons.bicubic_data(M))),
+    ("g1_join", lambda M: coons.g1_join(M, 1)),
+    ("g1_join free", lambda M: coons.g1_join(M, 1, M[:, :2])),
+    ("evaluate", lambda M: tensor.evaluate(M, 0, 0)),
+    ("de_casteljau 0", lambda M: tensor.de_casteljau(M, 0, 0)),
+    ("elevate 0", lambda M: tensor.elevate(M, 0, 0)),
+    ("derivative 0", lambda M: tensor.derivative(M, 0, 0)),
+    ("from_hermite", tensor.from_hermite),
+    ("to_hermite", tensor.to_hermite),
+]
+
+
+@pytest.mark.parametrize("name, call", COONS_ALIAS_CALLS, ids=[name for name, _ in COONS_ALIAS_CALLS])
+@pytest.mark.parametrize("exact", [False, True], ids=["floats", "fractions"])
+def test_no_coons_or_tensor_result_shares_memory_with_its_input(name, call, exact):
+    M = np.array([[[F(int(x), 3) for x in p] for p in row] for row in np.arange(48).reshape(4, 4, 3)], dtype=object)
+    _assert_unshared(name, call, M if exact else M.astype(float))
+
+
+def test_coons_data_is_not_changed_through_its_inputs_or_answers():
+    u0 = DATA1["u0"]
+    data = coons.CoonsData([u0, DATA1["u0_v"]], SIDES["u1"], SIDES["0v"], SIDES["1v"])
+    u0[:] = 7.0  # the caller's array changes afterwards ...
+    data["u0"][:] = 5.0  # ... and so does an answer
+    np.testing.assert_array_equal(data["u0"], DATA1["u0"])
