@@ -391,7 +391,7 @@ def test_C6_2_the_midpoint_test_fails_for_every_n_from_2_to_10():
         assert (middle > mean) == (n >= 2), n
         net = triangular.bernstein_net(f, n, fractions(CHANG), exact=True)
         assert triangular.evaluate(net, fractions([q, q, h])) == middle
-    # n = 1: B^1 f = x + y, the plane through the corners; n = 3 (Exercise 6.3): 5/16 > 1/4
+    # n = 1: B^1 f = x + y, the plane through the corners; n = 3 (Exercise 7.3): 5/16 > 1/4
     assert _B_exact(f, 1, q, q) == h
     assert _B_exact(f, 3, q, q) == F(5, 16) and _B_exact(f, 3, h, h) == h and _B_exact(f, 3, F(0), F(0)) == 0
 
@@ -400,7 +400,7 @@ def test_C6_2_along_the_diagonal_B2_is_2t_minus_2t2_and_the_net_is_a_roof():
     f = lambda x, y: abs(x - y)  # noqa: E731
     for t in (F(0), F(1, 8), F(1, 4), F(1, 3), F(1, 2)):
         assert _B_exact(f, 2, t, t) == 2 * t - 2 * t * t
-    # Exercise 6.4: the net of degree 2 along x = y: (1/4, 1/4) is the midpoint of the edge between
+    # Exercise 7.4: the net of degree 2 along x = y: (1/4, 1/4) is the midpoint of the edge between
     # the nodes (1/2, 0) and (0, 1/2), so the net is their mean there: 0, 1/2, 0 -- not convex
     net = {(i, j, k): f(F(i, 2), F(j, 2)) for i, j, k in ref.triples(2)}
     at_quarter = (net[(1, 0, 1)] + net[(0, 1, 1)]) / 2
@@ -446,7 +446,7 @@ def test_C6_T6_2_abs_x_minus_y_difference_vanishes_on_the_boundary_exactly_for_e
             assert triangular.evaluate(a - b, u) > 0
 
 
-def test_C6_T6_2_exercise_6_5_max_0_u1_minus_half_strict_inside_for_n_3():
+def test_C6_T6_2_exercise_7_5_max_0_u1_minus_half_strict_inside_for_n_3():
     f = lambda u1, u2, u3: max(F(0), u1 - F(1, 2))  # noqa: E731
     a, b = triangular.common_degree(triangular.bernstein_net(f, 3, exact=True), triangular.bernstein_net(f, 4, exact=True))
     r = rng(13)
@@ -458,7 +458,7 @@ def test_C6_T6_2_exercise_6_5_max_0_u1_minus_half_strict_inside_for_n_3():
     assert [F(1, 3), F(2, 3), F(2, 3)] in spans and all(s[0] < F(1, 2) < s[-1] for s in spans if s[-1] > F(1, 2))
 
 
-def test_C6_4_exercise_6_6_minus_xy_satisfies_9_and_10_with_gaps_xy_over_n():
+def test_C6_4_exercise_7_6_minus_xy_satisfies_9_and_10_with_gaps_xy_over_n():
     f = lambda x, y: -x * y  # noqa: E731
     r = rng(10)
     for n in range(1, 9):
@@ -468,7 +468,7 @@ def test_C6_4_exercise_6_6_minus_xy_satisfies_9_and_10_with_gaps_xy_over_n():
             assert _B_exact(f, n, x, y) - _B_exact(f, n + 1, x, y) == x * y / (n * (n + 1))
 
 
-def test_C6_T6_4_exercise_6_1_B_n_of_u1_u2_u3():
+def test_C6_T6_4_exercise_7_1_B_n_of_u1_u2_u3():
     r = rng(11)
     centroid = (F(1, 3),) * 3
     for n in range(1, 9):
@@ -478,7 +478,7 @@ def test_C6_T6_4_exercise_6_1_B_n_of_u1_u2_u3():
         assert triangular.evaluate(net, fractions(centroid)) < F(1, 27)  # (9) fails at the maximum 1/27
 
 
-def test_C6_T6_8_exercise_6_2_quadratic_forms_and_their_iterates():
+def test_C6_T6_8_exercise_7_2_quadratic_forms_and_their_iterates():
     r = rng(12)
     for n in (1, 2, 3, 5):
         m = [[F(int(r.integers(-9, 10)), 4) for _ in range(3)] for _ in range(3)]

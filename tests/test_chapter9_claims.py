@@ -465,7 +465,7 @@ def test_C9_7_a_broken_cross_boundary_column_loses_the_common_tangent_plane():
 
 
 def test_C9_7_exercise_lambda_negative_folds_back_and_lambda_zero_has_no_tangent_plane():
-    # Exercise 9.3: A's third column λ times C's fourth, by hand (g1_join refuses λ <= 0)
+    # Exercise 10.3: A's third column λ times C's fourth, by hand (g1_join refuses λ <= 0)
     M = random_corner_matrix(115)
     u = random_fractions(5, 116)
     for lam in (F(-3, 2), F(0)):
@@ -483,7 +483,7 @@ def test_C9_7_exercise_lambda_negative_folds_back_and_lambda_zero_has_no_tangent
 
 
 def test_C9_3_exercise_straight_sides_give_the_bilinear_surface_a_hyperbolic_paraboloid():
-    # Exercise 9.1: corners 00 = 0, 10 = (1, 0, 0), 01 = (0, 1, 0), 11 = (1, 1, h), straight sides
+    # Exercise 10.1: corners 00 = 0, 10 = (1, 0, 0), 01 = (0, 1, 0), 11 = (1, 1, h), straight sides
     for h in (F(1), F(-5, 3)):
         c00, c10, c01, c11 = ([F(0)] * 3, [F(1), F(0), F(0)], [F(0), F(1), F(0)], [F(1), F(1), h])
         seg = lambda a, b: np.array([a, b], dtype=object)  # noqa: E731 (a straight side, degree 1)

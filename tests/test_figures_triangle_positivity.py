@@ -287,13 +287,13 @@ def test_C7_T7_1_page_numbers():
     assert _form(_K(2, 2, 2, -1, -1, -1), (F(1, 3),) * 3) == 0  # touches 0 at the centroid
     # (u1 - 3 u2 - 3 u3)^2: A = 1, B = C = 9, a = 9, b = c = -3, W1 = -5
     assert pp.wang_liu([1, -3, -3, 9, 9, 9]).values[0] == -5 and pp.quadratic_positivity([1, -3, -3, 9, 9, 9]).positive
-    # Exercise 7.1: A = 4, B = 1, c = -3/2 (a = b = 0, C = 1): W2 = B + c < 0, yet c + sqrt(AB) = 1/2 >= 0
+    # Exercise 8.1: A = 4, B = 1, c = -3/2 (a = b = 0, C = 1): W2 = B + c < 0, yet c + sqrt(AB) = 1/2 >= 0
     W = pp.wang_liu([4, F(-3, 2), 0, 1, 0, 1]).values
     assert W == (F(5, 2), F(-1, 2), 1) and pp.quadratic_positivity([4, F(-3, 2), 0, 1, 0, 1]).positive
 
 
 def test_C7_2_page_numbers():
-    r = pp.quadratic_positivity([4, -1, -3, 1, 1, 3])  # Exercise 7.2
+    r = pp.quadratic_positivity([4, -1, -3, 1, 1, 3])  # Exercise 8.2
     assert (r.status, r.decided_by, r.vertex) == ("positive", "Aa - bc >= 0", "T1") and r.corner.value == 1
     assert pp.wang_liu([4, -1, -3, 1, 1, 3]).values[0] == 0
     # A = B = C = 2, a = b = c = -2: (10) holds with equality, det K = -32, negative at the centroid
@@ -305,7 +305,7 @@ def test_C7_2_page_numbers():
 def test_C7_T7_2_page_numbers():
     h = copositive.hadeler([[3, 2, -2], [2, 1, -1], [-2, -1, 2]])
     assert h.determinant == -1 and h.condition_IIa and not h.condition_IIb
-    # Exercise 7.3: [[1, t, t], [t, 1, t], [t, t, 1]] is copositive iff t >= -1/2
+    # Exercise 8.3: [[1, t, t], [t, 1, t], [t, t, 1]] is copositive iff t >= -1/2
     for t in [F(-1), F(-3, 5), F(-1, 2), F(-2, 5), F(-1, 3), F(0), F(1, 2)]:
         K = [[1, t, t], [t, 1, t], [t, t, 1]]
         assert copositive.is_copositive(K) == (t >= F(-1, 2))
@@ -322,7 +322,7 @@ def test_C7_E1_page_numbers():
     assert step.pieces[0].tolist() == [[3, 36, 0], [36, 96, 12], [0, 12, 24]]
     assert copositive.decide(M).copositive
     assert np.linalg.eigvalsh(np.array(M, dtype=float)).min() < 0
-    # Exercise 7.4: entry (1, 2) of Z^T B Z is the first row of B times (1, 3, 0)
+    # Exercise 8.4: entry (1, 2) of Z^T B Z is the first row of B times (1, 3, 0)
     assert 3 * 1 + 11 * 3 == 36
     assert pp.certify_positive([1, -0.4, -0.4, 1, -0.4, 1]).status == "positive"
     assert pp.certify_positive([2, -1, -1, 2, -1, 2]).status == "undecided"
