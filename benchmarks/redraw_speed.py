@@ -20,8 +20,9 @@ import threading
 from pathlib import Path
 
 import numpy as np
-import yaml
 from playwright.sync_api import sync_playwright
+
+from page_weight import pages  # the pages of _toc.yml, in order
 
 ROOT = Path(__file__).resolve().parents[1]
 ARGS = ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update"]
@@ -55,14 +56,6 @@ PRESS_KEY = """async ([i, key]) => { const [, , h] = cagdSliders()[i];
   return cagdTime(h, el => el.dispatchEvent(new KeyboardEvent('keydown', {key, bubbles: true}))); }"""
 PRESS_BUTTON = """async ([i, direction]) => { const panel = document.querySelectorAll('.cagd-keys')[i];
   return cagdTime(panel.querySelector(`button[data-direction="${direction}"]`), el => el.click()); }"""
-
-
-def pages() -> list[str]:
-    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
-    out = [toc["root"]]
-    for part in toc.get("parts", []):
-        out += [c["file"] for c in part.get("chapters", [])]
-    return [p + ".html" for p in out]
 
 
 def measure(page) -> list[tuple[str, str, list[float]]]:
