@@ -74,28 +74,35 @@ def _print_page(browser, url: str):
     return title, figures, pdf
 
 
-def print_book(site: Path = ROOT / "_build" / "html", out: Path = OUT) -> Path:
-    from playwright.sync_api import sync_playwright
+def print_book(site: Path = ROOT / "_build" / "html", out: Path = OUT, browser=None) -> Path:
+    """Print the built ``site`` into ``out``; with ``browser`` (a Playwright Chromium already
+    running, as in the tests) use it, else launch the installed Chromium."""
     from pypdf import PdfReader, PdfWriter
 
     if not (site / "index.html").exists():
         sys.exit(f"{site} has no built book: run `make book` first")
-    if not Path(CHROMIUM).exists():
-        sys.exit(f"{CHROMIUM} is missing: `make chromium` installs Debian's chromium")
+    if browser is None:
+        from playwright.sync_api import sync_playwright
+
+        if not Path(CHROMIUM).exists():
+            sys.exit(f"{CHROMIUM} is missing: `make chromium` installs Debian's chromium")
+        with sync_playwright() as p:
+            launched = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
+            try:
+                return print_book(site, out, launched)
+            finally:
+                launched.close()
     httpd, base = _serve(site)
     writer = PdfWriter()
     try:
-        with sync_playwright() as p:
-            browser = p.chromium.launch(executable_path=CHROMIUM, args=ARGS)
-            for name in toc_pages():
-                start = time.perf_counter()
-                title, figures, pdf = _print_page(browser, f"{base}/{name}")
-                first = len(writer.pages)
-                writer.append(PdfReader(io.BytesIO(pdf)))
-                writer.add_outline_item(title=re.sub(r"\s+", " ", title), page_number=first)
-                print(f"  printed {name:32s} {len(writer.pages) - first:3d} pages, {figures:2d} figures"
-                      f"  ({time.perf_counter() - start:.1f} s)", flush=True)
-            browser.close()
+        for name in toc_pages():
+            start = time.perf_counter()
+            title, figures, pdf = _print_page(browser, f"{base}/{name}")
+            first = len(writer.pages)
+            writer.append(PdfReader(io.BytesIO(pdf)))
+            writer.add_outline_item(title=re.sub(r"\s+", " ", title), page_number=first)
+            print(f"  printed {name:32s} {len(writer.pages) - first:3d} pages, {figures:2d} figures"
+                  f"  ({time.perf_counter() - start:.1f} s)", flush=True)
     finally:
         httpd.shutdown()
     writer.add_metadata({"/Title": "From Bernstein to Bézier", "/Creator": "tools/print_book.py (Chromium)"})

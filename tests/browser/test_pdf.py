@@ -18,10 +18,11 @@ import print_book  # noqa: E402
 
 
 @pytest.fixture(scope="module")
-def pdf(site, tmp_path_factory):
+def pdf(site, browser, tmp_path_factory):
     from pypdf import PdfReader
 
-    out = print_book.print_book(site, tmp_path_factory.mktemp("pdf") / "book.pdf")
+    # the session's Chromium: a second Playwright cannot start inside the running one
+    out = print_book.print_book(site, tmp_path_factory.mktemp("pdf") / "book.pdf", browser)
     return PdfReader(out)
 
 
