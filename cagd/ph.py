@@ -621,18 +621,29 @@ def hermite_quintics(p0, p1, d0, d1) -> list[HermiteQuintic]:
     condition ∫_0^1 w² = p1 − p0 is the quadratic
     ``2 w1² + 3 (w0 + w2) w1 + 3 w0² + w0 w2 + 3 w2² − 15 (p1 − p0) = 0``, so
     ``w1 = −3 (w0 + w2)/4 ± √(120 (p1 − p0) − 15 (w0² + w2²) + 10 w0 w2) / 4``.
-    Order: (w2 sign, root sign) = (+, +), (+, −), (−, +), (−, −). An interpolant whose w
+    Order: (w2 sign, root sign) = (+, +), (+, −), (−, +), (−, −), the square roots taken in the
+    chord's frame (√z = √q √(z/q) with q = p1 − p0, when q ≠ 0), so that data moved, turned or
+    scaled give the same four curves moved, turned or scaled, numbered alike (the interpolants
+    of similar data are similar; the principal root alone would renumber them when a turn
+    carries d0 or d1 across the negative real axis). An interpolant whose w
     passes through 0 on [0, 1] has a cusp: its rotation index and energy are ``inf``. Zero end
     derivatives: ``ValueError``.
     """
     p0, p1, d0, d1 = _hermite_data(p0, p1, d0, d1)
     out = []
-    w0 = np.sqrt(d0)
     names = "p0, p1, d0 and d1"
+    chord = p1 - p0
+    frame = np.sqrt(np.complex128(chord)) if chord != 0 else np.complex128(1)
+
+    def sqrt(z):  # in the chord's frame: the numbering does not depend on where the data lie
+        return _in_range(names, lambda: frame * np.sqrt(np.complex128(z) / chord)) if chord != 0 \
+            else np.sqrt(np.complex128(z))
+
+    w0 = sqrt(d0)
     for w2_sign in (1, -1):
-        w2 = w2_sign * np.sqrt(d1)
-        root = _in_range(names, lambda: np.sqrt(np.complex128(120 * (p1 - p0) - 15 * (w0 * w0 + w2 * w2)
-                                                                 + 10 * w0 * w2)))
+        w2 = w2_sign * sqrt(d1)
+        root = sqrt(_in_range(names, lambda: np.complex128(120 * chord - 15 * (w0 * w0 + w2 * w2)
+                                                           + 10 * w0 * w2)))
         for root_sign in (1, -1):
             w1 = -0.75 * (w0 + w2) + root_sign * root / 4
             pairs = np.array([[z.real, z.imag] for z in (w0, w1, w2)])

@@ -306,6 +306,29 @@ def test_S0_6_all_four_quintics_meet_the_end_data():
         assert min(np.hypot(*(a - b)) for i, a in enumerate(mids) for b in mids[i + 1:]) > 1e-6
 
 
+def test_S0_6_similar_data_give_similar_quintics_numbered_alike():
+    """S0.6: for a similarity z -> a z + b (turns through every quadrant, so that d0 and d1
+    cross the negative real axis), the four interpolants of the moved data are the moved
+    interpolants, in the same order and with the same choice of the good one; the rotation index
+    does not change and the bending energy ∫κ² ds is divided by |a|. (The Hermite figure moves
+    the curves of the chord 0 -> 1 onto dragged end points by this similarity.)"""
+    data = [0j, 1 + 0j, 1.5 * np.exp(1j * math.radians(45)), 1.5 * np.exp(-1j * math.radians(135))]
+    base = ph.hermite_quintics(*data)
+    good = ph.good_hermite_quintic(*data)
+    for angle in range(0, 360, 30):
+        for scale, shift in ((0.7, 0.3 - 0.2j), (2.5, -1 + 1j)):
+            a = scale * np.exp(1j * math.radians(angle))
+            moved = ph.hermite_quintics(a * data[0] + shift, a * data[1] + shift, a * data[2], a * data[3])
+            for before, after in zip(base, moved):
+                z = before.points[:, 0] + 1j * before.points[:, 1]
+                np.testing.assert_allclose(after.points[:, 0] + 1j * after.points[:, 1], a * z + shift,
+                                           rtol=1e-12, atol=1e-12, err_msg=f"turn {angle}°, {after.label}")
+                assert math.isclose(after.rotation_index, before.rotation_index, rel_tol=1e-9, abs_tol=1e-12)
+                assert math.isclose(after.bending_energy, before.bending_energy / scale, rel_tol=1e-9)
+            moved_good = ph.good_hermite_quintic(a * data[0] + shift, a * data[1] + shift, a * data[2], a * data[3])
+            assert moved_good.label == good.label
+
+
 def _rotation_and_energy_by_quadrature(points):
     """(1/2π) ∫ |κ| |r'| dt and ∫ κ² |r'| dt with the ordinary curvature of cagd.curves
     (trapezoid rule on 40 001 points)."""
