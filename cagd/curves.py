@@ -52,6 +52,7 @@ __all__ = [
     "elevate",
     "convex_hull",
     "hulls_may_intersect",
+    "hull_intersection_pairs",
     "bezier_basis",
     "to_edge_vectors",
     "from_edge_vectors",

@@ -91,6 +91,7 @@ CALLS = {
         "elevate": lambda points=ARCH, times=2: curves.elevate(points, times),
         "convex_hull": lambda points=ARCH: curves.convex_hull(points),
         "hulls_may_intersect": lambda p=ARCH, q=ZIGZAG: curves.hulls_may_intersect(p, q),
+        "hull_intersection_pairs": lambda p=ARCH, q=ZIGZAG, depth=3: curves.hull_intersection_pairs(p, q, depth),
         "bezier_basis": lambda n=3, t=0.3: curves.bezier_basis(n, t),
         "to_edge_vectors": lambda points=ARCH: curves.to_edge_vectors(points),
         "from_edge_vectors": lambda a=ARCH: curves.from_edge_vectors(a),
