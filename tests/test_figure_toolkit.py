@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 from bokeh.models import Div
 
-from cagd.plot import REGISTRY, Choice, ColumnSlider, Figure, Handles, Slider, live, static
+from cagd.plot import REGISTRY, Choice, ColumnSlider, Figure, Handles, LinearMap, Slider, live, static
 from figure_data import assert_same_columns
 
 FIGURE_IDS = sorted(REGISTRY)
@@ -91,13 +91,13 @@ def test_drag_maps_agree_with_compute(fid):
             for m in fig.drag.maps:
                 frame = combo_index if callable(m.matrix) or callable(m.offset) else 0
                 matrix = fig.map_matrices(m)[frame]
-                v = m.vector(data)  # the input column, or the products of complex points (S0.2)
-                if m.weights is None:
-                    got = matrix @ v + fig.map_offset(m, matrix, dict(zip(names, combo)))
-                else:
-                    w = np.asarray(data[m.weights], float)
-                    got = (matrix @ (w * v)) / (matrix @ w)
-                np.testing.assert_allclose(got, expected[m.target][m.column], rtol=1e-12, atol=1e-12)
+                offset = fig.map_offset(m, matrix, dict(zip(names, combo)))
+                # the points' columns, or (a map drawing from what an earlier map placed) those
+                # of its source, which the earlier map's check has just compared with compute
+                given = data if m.from_source is None else expected[m.from_source]
+                got = m.apply(matrix, offset, given)
+                np.testing.assert_allclose(got, expected[m.target][m.column], rtol=1e-12, atol=1e-12,
+                                           err_msg=f"{fid}: {m.target}.{m.column} at {combo}")
 
 
 def _handle_figures():
@@ -361,7 +361,6 @@ def test_sliders_show_as_many_decimals_as_their_stops_need_static_and_live():
 def _table_figure(fid: str = "table-example"):
     """Two column sliders set the heights of a 'line' y = h0 (1 - x) + h1 x; the readout says
     whether the line stays >= 0 on [0, 1] (not linear in h: the page selects it from a table)."""
-    from cagd.plot import LinearMap
 
     x = np.linspace(0, 1, 5)
     M = np.column_stack([1 - x, x])
@@ -465,7 +464,6 @@ def test_readout_tables_of_the_book_are_compute(fid):
 # -- LinearMap of products (PH curves are quadratic in their complex preimage points, S0.2) --
 
 def test_map_of_products_multiplies_the_complex_points_in_pairs():
-    from cagd.plot import LinearMap
 
     data = {"x": [1.0, 2.0, -0.5], "y": [0.5, -1.0, 3.0]}
     z = [complex(x, y) for x, y in zip(data["x"], data["y"])]
@@ -478,7 +476,6 @@ def test_map_of_products_multiplies_the_complex_points_in_pairs():
 
 
 def test_map_of_products_needs_a_pair_of_columns_and_a_known_kind():
-    from cagd.plot import LinearMap
 
     with pytest.raises(ValueError, match="input must be the pair"):
         LinearMap("t", "x", np.eye(3), input="x", products="real")
@@ -497,7 +494,6 @@ def test_drag_js_computes_the_products_as_the_python_reference(tmp_path):
     import shutil
     import subprocess
 
-    from cagd.plot import LinearMap
     from cagd.plot.js import code
 
     node = shutil.which("node")
@@ -515,7 +511,9 @@ const targets = {{}};
 const kinds = ["real", "imag", "real_conj", "abs"];
 const maps = kinds.map(k => {{ targets[k] = {{data: {{}}}}; return [targets[k], "v", 0, ["x", "y"], null, k]; }});
 const matrix_sets = [[[{json.dumps(matrix.ravel().tolist())}, 5, 6, {json.dumps(offset.tolist())}]]];
+(function () {{  // the body of a CustomJS: a function
 {code("drag")}
+}})();
 console.log(JSON.stringify(kinds.map(k => Array.from(targets[k].data.v))));
 """
     path = tmp_path / "drag_test.js"
@@ -524,3 +522,146 @@ console.log(JSON.stringify(kinds.map(k => Array.from(targets[k].data.v))));
     for kind, got in zip(["real", "imag", "real_conj", "abs"], out):
         m = LinearMap("t", "v", matrix, input=("x", "y"), products=kind, offset=offset)
         np.testing.assert_allclose(got, matrix @ m.vector(data) + offset, rtol=1e-13, atol=1e-13)
+
+
+# -- complex maps, maps drawing from an earlier map, stop handles (the Hermite figure, S0.6) --
+
+def _run_node(tmp_path, script: str):
+    import json
+    import shutil
+    import subprocess
+
+    node = shutil.which("node")
+    if node is None:
+        pytest.skip("node is not installed")
+    path = tmp_path / "script.js"
+    path.write_text(script)
+    return json.loads(subprocess.run([node, str(path)], capture_output=True, text=True, check=True).stdout)
+
+
+def test_drag_js_applies_complex_maps_and_draws_from_the_targets_of_earlier_maps(tmp_path):
+    """js/drag.js: a complex matrix times the points read as complex numbers (real and imaginary
+    part of M z + offset, as LinearMap.apply), then a real map reading the target just computed."""
+    import json
+
+    from cagd.plot.figure import _flat
+    from cagd.plot.js import code
+
+    rng = np.random.default_rng(12)
+    data = {"x": list(rng.normal(size=2)), "y": list(rng.normal(size=2))}
+    complex_matrix = rng.normal(size=(4, 2)) + 1j * rng.normal(size=(4, 2))
+    offset = rng.normal(size=4) + 1j * rng.normal(size=4)
+    basis = rng.normal(size=(3, 4))
+    script = f"""
+const points = {{data: {json.dumps(data)}, change: {{emit() {{}}}}}};
+const pinned = {{}}, controls = [], grids = [];
+const placed = {{data: {{x: [0, 0, 0, 0], y: [0, 0, 0, 0]}}}}, drawn = {{data: {{}}}};
+const held = {{data: {{x: [7]}}, cagd_held: true}};
+const maps = [[placed, "x", 0, ["x", "y"], null, null, "real", null],
+              [placed, "y", 0, ["x", "y"], null, null, "imag", null],
+              [drawn, "x", 1, "x", null, null, null, placed],
+              [drawn, "y", 1, "y", null, null, null, placed],
+              [held, "x", 1, "x", null, null, null, placed]];
+const matrix_sets = [[[{json.dumps(_flat(complex_matrix).tolist())}, 4, 2, {json.dumps(_flat(offset).tolist())}]],
+                     [[{json.dumps(basis.ravel().tolist())}, 3, 4, [0, 0, 0]]]];
+(function () {{  // the body of a CustomJS: a function
+{code("drag")}
+}})();
+console.log(JSON.stringify([placed.data.x, placed.data.y, drawn.data.x, drawn.data.y, held.data.x].map(a => Array.from(a))));
+"""
+    px, py, dx, dy, held = _run_node(tmp_path, script)
+    maps = {part: LinearMap("placed", c, complex_matrix, input=("x", "y"), complex_part=part)
+            for c, part in (("x", "real"), ("y", "imag"))}
+    np.testing.assert_allclose(px, maps["real"].apply(complex_matrix, offset, data), rtol=1e-13, atol=1e-13)
+    np.testing.assert_allclose(py, maps["imag"].apply(complex_matrix, offset, data), rtol=1e-13, atol=1e-13)
+    z = complex_matrix @ (np.array(data["x"]) + 1j * np.array(data["y"])) + offset
+    np.testing.assert_allclose(dx, basis @ z.real, rtol=1e-13, atol=1e-13)  # from the new values
+    np.testing.assert_allclose(dy, basis @ z.imag, rtol=1e-13, atol=1e-13)
+    assert held == [7]  # a source the reader holds is left where the pointer puts it
+
+
+def test_complex_maps_take_a_pair_of_columns_and_no_weights():
+    with pytest.raises(ValueError, match="complex_part must be one of"):
+        LinearMap("t", "x", np.eye(2), input=("x", "y"), complex_part="both")
+    with pytest.raises(ValueError, match="input must be the pair"):
+        LinearMap("t", "x", np.eye(2), input="x", complex_part="real")
+    with pytest.raises(ValueError, match="takes no products and no weights"):
+        LinearMap("t", "x", np.eye(2), input=("x", "y"), complex_part="real", weights="w")
+
+
+def _stop_handle_figures():
+    return [f for f in FIGURE_IDS if REGISTRY[f]().drag is not None and REGISTRY[f]().drag.stop_handles is not None]
+
+
+def test_the_hermite_figure_has_draggable_tangent_handles():  # S0.6
+    assert "S0.6-hermite" in _stop_handle_figures()
+
+
+@pytest.mark.parametrize("fid", _stop_handle_figures())
+def test_stop_handles_sit_on_the_stops_of_their_sliders(fid):
+    """For moved points and every frame, compute puts stop handle i on the stop of its slider's
+    value (the complex combination of the points), and the nearest stop to it is that one."""
+    fig = REGISTRY[fid]()
+    h = fig.drag.stop_handles
+    sliders = {c.name: c for c in fig.frame_controls}
+    rng = np.random.default_rng(5)
+    points = fig.sources[fig.drag.points].data
+    for values in fig.frame_values()[::3]:
+        data = dict(points, **{c: np.asarray(points[c], float) + rng.uniform(-0.5, 0.5, len(points[c]))
+                               for c in ("x", "y")})
+        shown = fig.compute(**values, **fig.drag_values(data))[h.source]
+        z = np.asarray(data["x"]) + 1j * np.asarray(data["y"])
+        for i, name in enumerate(h.sliders):
+            grid = sliders[name].grid
+            stop = h.track(i, [values[name]])[0] @ z
+            np.testing.assert_allclose([shown["x"][i], shown["y"][i]], [stop.real, stop.imag], atol=1e-12)
+            assert grid[h.nearest(i, grid, data, (stop.real, stop.imag))] == values[name]
+
+
+def test_stop_handles_js_moves_each_slider_to_the_nearest_stop(tmp_path):
+    """js/stop_handles.js selects the stop nearest to each handle (as StopHandles.nearest) and
+    moves its slider there; while the pointer moves, a handle off its stop is held. Nothing is
+    chosen while the points are dragged (no handle held) or before drag.js has drawn them."""
+    import json
+
+    from cagd.plot.js import code
+
+    fig = REGISTRY["S0.6-hermite"]()
+    h = fig.drag.stop_handles
+    grid = fig.frame_controls[0].grid
+    rng = np.random.default_rng(9)
+    points = {"x": [0.2, 1.4], "y": [-0.1, 0.5]}
+    dropped = {"x": list(rng.uniform(-0.5, 1.5, 2)), "y": list(rng.uniform(-0.8, 0.8, 2))}
+    tracks = [h.track(i, grid) for i in range(2)]
+    script = f"""
+const points = {{data: {json.dumps(points)}, change: {{emit() {{ emitted += 1; }}}}}};
+const drawn = JSON.stringify([points.data.x, points.data.y]);
+let emitted = 0;
+const handles = {{data: {json.dumps(dropped)}, selected: {{indices: [0]}}}};  // the drag tool holds handle 0
+const sliders = [{{value: {grid[0]}}}, {{value: {grid[0]}}}];
+const grids = [{json.dumps(grid)}, {json.dumps(grid)}];
+const re = {json.dumps([t.real.ravel().tolist() for t in tracks])}, im = {json.dumps([t.imag.ravel().tolist() for t in tracks])};
+function run(snap) {{
+{code("stop_handles")}
+}}
+handles.selected.indices = [];
+points.cagd_columns = drawn;
+run(false);  // a drag of the points signals "change" on the handles: nothing is chosen
+const ignored = [sliders[0].value, sliders[1].value, handles.cagd_held, emitted];
+handles.selected.indices = [0];
+points.cagd_columns = "[[0, 0], [0, 0]]";
+run(true);  // released while drag.js is yet to draw the points' new positions: nothing either
+const pending = [sliders[0].value, sliders[1].value, handles.cagd_held, emitted];
+points.cagd_columns = drawn;
+run(false);
+const moving = [sliders[0].value, sliders[1].value, handles.cagd_held, emitted];
+handles.selected.indices = [];  // released: the drag tool clears the selection
+run(true);
+console.log(JSON.stringify([ignored, pending, moving, [sliders[0].value, sliders[1].value, handles.cagd_held, emitted]]));
+"""
+    ignored, pending, moving, released = _run_node(tmp_path, script)
+    assert ignored[:2] == [grid[0], grid[0]] and ignored[3] == 0
+    assert pending[:2] == [grid[0], grid[0]] and pending[3] == 0
+    expected = [grid[h.nearest(i, grid, points, (dropped["x"][i], dropped["y"][i]))] for i in range(2)]
+    assert moving[:2] == expected and moving[2] is True and moving[3] == 0
+    assert released[:2] == expected and released[2] is False and released[3] == 1  # redrawn onto the stops

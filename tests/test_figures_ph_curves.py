@@ -137,7 +137,7 @@ def test_S0_6_figure_tangent_angles_travel_the_rotation_index():
     fig = REGISTRY["S0.6-hermite"]()
     for values in fig.frame_values()[::7]:
         data = fig.compute(**values)
-        found = ph.hermite_quintics(*ph_curves._hermite_data(values["theta0"], values["theta1"]))
+        found = ph.hermite_quintics(*ph_curves._in_chord_frame(values["theta0"], values["theta1"]))
         for i, c in enumerate(found):
             turns = np.asarray(data[f"angle {i}"]["y"])
             if not np.isfinite(c.rotation_index):

@@ -66,18 +66,21 @@
     return out;
   }
 
-  function move(renderer, plot, index, dx, dy) {
+  const settled = () => new Promise((resolve) => setTimeout(resolve, 40));  // the figure's callbacks run
+
+  async function move(renderer, plot, index, dx, dy) {
     const source = renderer.data_source;
     const xs = renderer.glyph.x.field, ys = renderer.glyph.y.field;
     const width = (plot.x_range.end - plot.x_range.start) / STEPS;
     const height = (plot.y_range.end - plot.y_range.start) / STEPS;
     const x0 = source.data[xs][index], y0 = source.data[ys][index];
-    for (let k = 1; k <= 12; k++) {  // a point on stops snaps back until the step reaches the next stop
+    for (let k = 1; k <= 24; k++) {  // a point on stops snaps back until the step reaches the next stop
       const data = Object.assign({}, source.data);
       data[xs] = Array.from(data[xs]); data[ys] = Array.from(data[ys]);
       data[xs][index] = x0 + k * dx * width;
       data[ys][index] = y0 + k * dy * height;
       source.data = data;  // "change" and "data": what a drag and its release signal
+      await settled();  // (the callbacks that snap a point run after this one returns)
       if (source.data[xs][index] !== x0 || source.data[ys][index] !== y0) return true;
     }
     return false;
@@ -104,7 +107,10 @@
       button.textContent = arrow;
       button.dataset.direction = name;
       button.setAttribute("aria-label", `move the point ${name}`);
-      button.addEventListener("click", () => move(renderer, plot, Number(select.value), dx, dy));
+      button.addEventListener("click", async () => {
+        panel.dataset.busy = "true";  // (the browser tests wait for the move to settle)
+        try { await move(renderer, plot, Number(select.value), dx, dy); } finally { delete panel.dataset.busy; }
+      });
       panel.appendChild(button);
     }
     const caption = figure.querySelector("figcaption");

@@ -15,9 +15,9 @@ Importing :mod:`cagd.plot` registers every figure in :data:`REGISTRY` (id -> bui
 without building any.
 """
 
-from .figure import REGISTRY, Choice, ColumnSlider, Figure, Handles, LinearMap, Slider, register
+from .figure import REGISTRY, Choice, ColumnSlider, Figure, Handles, LinearMap, Slider, StopHandles, register
 from .page import mode, setup, show
 from . import figures  # noqa: E402  (importing the figure modules registers their figures)
 
-__all__ = ["REGISTRY", "Choice", "ColumnSlider", "Figure", "Handles", "LinearMap", "Slider", "register",
+__all__ = ["REGISTRY", "Choice", "ColumnSlider", "Figure", "Handles", "LinearMap", "Slider", "StopHandles", "register",
            "mode", "setup", "show", "figures"]

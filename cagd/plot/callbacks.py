@@ -14,7 +14,7 @@ from .figure import Figure
 from .fresh import FreshModels
 from .js import code
 
-__all__ = ["drag", "handles", "column_slider", "readout_table"]
+__all__ = ["drag", "handles", "stop_handles", "column_slider", "readout_table"]
 
 
 def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_sets: list) -> CustomJS:
@@ -26,8 +26,9 @@ def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_s
     the frame of ``matrix_sets`` (:meth:`Figure.matrix_sets`); with one frame, pass none.
     """
     sets, which = matrix_sets
-    maps = [[models.sources[m.target], m.column, k, list(m.input) if m.products else m.input, m.weights,
-             m.products] for m, k in zip(fig.drag.maps, which)]
+    maps = [[models.sources[m.target], m.column, k, m.input if isinstance(m.input, str) else list(m.input),
+             m.weights, m.products, m.complex_part, models.sources[m.from_source] if m.from_source else None]
+            for m, k in zip(fig.drag.maps, which)]
     callback = CustomJS(args=dict(points=models.sources[fig.drag.points], pinned=fig.drag.pinned, maps=maps,
                                   matrix_sets=sets, controls=controls, grids=grids),
                         code=code("drag"))
@@ -50,6 +51,21 @@ def handles(fig: Figure, models: FreshModels) -> None:
     # their data when it is released ("data")
     source.js_on_change("change", CustomJS(args=dict(args, snap=False), code=code("handles")))
     source.js_on_change("data", CustomJS(args=dict(args, snap=True), code=code("handles")))
+
+
+def stop_handles(fig: Figure, models: FreshModels, sliders: list, grids: list) -> None:
+    """Stop handles move the Bokeh ``sliders`` (one per handle) to the value of ``grids`` whose
+    stop is nearest to them (js/stop_handles.js): while they move ("change"), and when released
+    ("data"), when they go onto their stops. The static page passes its sliders and their
+    grids; live mode hidden sliders on the notebook's finer steps, which the kernel follows."""
+    h = fig.drag.stop_handles
+    tracks = [h.track(i, grid) for i, grid in enumerate(grids)]
+    args = dict(handles=models.sources[h.source], points=models.sources[fig.drag.points], sliders=sliders,
+                grids=[list(g) for g in grids], re=[t.real.ravel() for t in tracks],
+                im=[t.imag.ravel() for t in tracks])
+    source = models.sources[h.source]
+    source.js_on_change("change", CustomJS(args=dict(args, snap=False), code=code("stop_handles")))
+    source.js_on_change("data", CustomJS(args=dict(args, snap=True), code=code("stop_handles")))
 
 
 def column_slider(fig: Figure, models: FreshModels, control, widget) -> None:

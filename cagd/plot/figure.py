@@ -39,7 +39,7 @@ from bokeh.models import ColumnDataSource, CustomJS, Div, PointDrawTool
 
 from .js import code
 
-__all__ = ["Slider", "ColumnSlider", "Choice", "LinearMap", "Handles", "Drag", "ReadoutTable", "Figure", "REGISTRY",
+__all__ = ["Slider", "ColumnSlider", "Choice", "LinearMap", "Handles", "StopHandles", "Drag", "ReadoutTable", "Figure", "REGISTRY",
            "register", "stop_label", "same_values", "same_data"]
 
 #: figure id -> builder (a function with defaults for every argument); filled by @register.
@@ -238,6 +238,17 @@ class LinearMap:
     ``Re(z_j conj(z_k))`` (``"real_conj"``) or ``|z_j| |z_k|`` (``"abs"``). A PH curve and its
     parametric speed are of this form in their complex preimage points (S0.2-S0.4).
     :meth:`vector` computes that vector in Python, as js/drag.js does in the browser.
+
+    With ``complex_part`` ("real" or "imag") the points are complex numbers (``input`` the pair
+    of columns, as with products) and ``matrix`` is complex: the column is that part of
+    ``matrix @ z + offset``. A similarity z -> p0 + (p1 - p0) s, which places a figure computed
+    for the chord from 0 to 1 on the dragged end points p0, p1, is the row ``[1 - s, s]`` (S0.6).
+
+    ``from_source`` names the source whose columns ``input`` reads: the dragged points (None),
+    or the target of an earlier map, whose new values are used (maps are applied in order). A
+    curve drawn from control points that a map places is one small matrix per frame and one
+    Bernstein matrix, not a matrix per frame for each drawn point (page weight).
+    :meth:`apply` computes the column in Python, as js/drag.js does in the browser.
     """
 
     target: str
@@ -247,20 +258,30 @@ class LinearMap:
     weights: str | None = None
     offset: object = None  # a vector added, or a function of the frame values (polynomial maps only)
     products: str | None = None  # None, "real", "imag", "real_conj" or "abs"
+    complex_part: str | None = None  # None, "real" or "imag": a complex matrix times complex points
+    from_source: str | None = None  # None: the dragged points; else an earlier map's target
 
     PRODUCTS = ("real", "imag", "real_conj", "abs")
+    PARTS = ("real", "imag")
 
     def __post_init__(self):
         if self.offset is not None and self.weights is not None:
             raise ValueError(f"map of {self.target!r}.{self.column}: a rational LinearMap takes no offset")
-        if self.products is not None:
-            if self.products not in self.PRODUCTS:
+        if self.complex_part is not None:
+            if self.complex_part not in self.PARTS:
+                raise ValueError(f"map of {self.target!r}.{self.column}: complex_part must be one of "
+                                 f"{self.PARTS}, got {self.complex_part!r}")
+            if self.products is not None or self.weights is not None:
+                raise ValueError(f"map of {self.target!r}.{self.column}: a complex map takes no products "
+                                 "and no weights")
+        if self.products is not None or self.complex_part is not None:
+            if self.products is not None and self.products not in self.PRODUCTS:
                 raise ValueError(f"map of {self.target!r}.{self.column}: products must be one of "
                                  f"{self.PRODUCTS}, got {self.products!r}")
             if self.weights is not None:
                 raise ValueError(f"map of {self.target!r}.{self.column}: a map of products takes no weights")
             if isinstance(self.input, str) or len(tuple(self.input)) != 2:
-                raise ValueError(f"map of {self.target!r}.{self.column}: with products, input must be the "
+                raise ValueError(f"map of {self.target!r}.{self.column}: with complex points, input must be the "
                                  f"pair (real part column, imaginary part column); got {self.input!r}")
             self.input = tuple(self.input)
         elif not isinstance(self.input, str):
@@ -269,10 +290,12 @@ class LinearMap:
 
     def vector(self, data) -> np.ndarray:
         """The vector the matrix multiplies, from the points' columns ``data`` (no weights):
-        the input column, or the products of the complex points in pairs j <= k."""
-        if self.products is None:
+        the input column, the complex points, or their products in pairs j <= k."""
+        if self.products is None and self.complex_part is None:
             return np.asarray(data[self.input], dtype=float)
         z = np.asarray(data[self.input[0]], dtype=float) + 1j * np.asarray(data[self.input[1]], dtype=float)
+        if self.complex_part is not None:
+            return z
         j, k = np.triu_indices(len(z))
         if self.products == "real":
             return (z[j] * z[k]).real
@@ -281,6 +304,18 @@ class LinearMap:
         if self.products == "real_conj":
             return (z[j] * np.conj(z[k])).real
         return np.abs(z[j]) * np.abs(z[k])
+
+    def apply(self, matrix, offset, data) -> np.ndarray:
+        """The column as js/drag.js computes it, from ``data`` (the columns of the points, or of
+        ``from_source``), one frame's ``matrix`` and ``offset``."""
+        v = self.vector(data)
+        if self.weights is not None:
+            w = np.asarray(data[self.weights], dtype=float)
+            return (matrix @ (w * v)) / (matrix @ w)
+        out = matrix @ v + offset
+        if self.complex_part is None:
+            return out
+        return out.real if self.complex_part == "real" else out.imag
 
 
 @dataclass
@@ -311,6 +346,39 @@ class Handles:
 
 
 @dataclass
+class StopHandles:
+    """Points the reader drags to choose the stop of frame sliders (an angle, say), on tracks
+    that follow the dragged points.
+
+    Handle i (row i of source ``source``, which a drag map places) belongs to the frame slider
+    ``sliders[i]``. Its stop for the slider value v is ``sum_j c_j z_j``, a complex combination of
+    the dragged points z_j = x_j + i y_j with coefficients ``c = coefficients(i, v)`` from cagd (a
+    tangent handle of the chord p0 -> p1: ``[1 - s, s]``, the point p0 + (p1 - p0) s). When a handle
+    moves, the browser *selects* its nearest stop and moves the slider there (js/stop_handles.js);
+    the slider chooses the frame, and the maps redraw. In JupyterLab the kernel does the same
+    with the slider's finer live steps (:mod:`cagd.plot.live`). ``compute`` must put the handles
+    on the stops of the sliders' values (the tests check that it does).
+    """
+
+    source: str
+    sliders: tuple  # the frame sliders' names, one per handle
+    coefficients: Callable  # (handle index, slider value) -> complex coefficients, one per point
+
+    def __post_init__(self):
+        self.sliders = tuple(self.sliders)
+
+    def track(self, i: int, values) -> np.ndarray:
+        """The complex coefficients of handle i's stops for the slider values ``values``: (K, n)."""
+        return np.array([np.asarray(self.coefficients(i, v), dtype=complex) for v in values])
+
+    def nearest(self, i: int, values, points_data, handle_xy) -> int:
+        """The index of the stop of handle i nearest to ``handle_xy`` (as js/stop_handles.js)."""
+        z = np.asarray(points_data["x"], dtype=float) + 1j * np.asarray(points_data["y"], dtype=float)
+        stops = self.track(i, values) @ z
+        return int(np.argmin(np.abs(stops - complex(*handle_xy))))
+
+
+@dataclass
 class Drag:
     """The draggable points of a figure (see :meth:`Figure.draggable`)."""
 
@@ -319,6 +387,7 @@ class Drag:
     pinned: dict  # columns that stay put, e.g. {"x": i/n}
     maps: list  # LinearMap
     handles: Handles | None = None  # when the reader drags these instead of the points
+    stop_handles: StopHandles | None = None  # dragged besides the points; they choose frames
     tool: bool = True  # False: no drag tool, the points move only through ColumnSliders
 
 
@@ -398,7 +467,8 @@ class Figure:
             self.sources[name] = ColumnDataSource(dict(self._initial[name]), name=f"{self.id}/{name}")
         return self.sources[name]
 
-    def draggable(self, plot, points: str, parameters, *, maps, pinned=("x",), renderer=None, handles=None):
+    def draggable(self, plot, points: str, parameters, *, maps, pinned=("x",), renderer=None, handles=None,
+                  stop_handles=None):
         """Let the reader drag the glyphs of source ``points`` in ``plot``.
 
         ``parameters`` maps ``compute`` keywords to columns of ``points``: ``{"a": "y"}`` (a
@@ -409,7 +479,8 @@ class Figure:
         values must give the same numbers (the tests check it). Columns in ``pinned`` snap back
         after a drag. The figure's frame controls may only choose the matrices of the maps
         (``LinearMap.matrix`` as a function of them). With ``handles`` (:class:`Handles`) the
-        reader drags those instead, and they set a column of the points.
+        reader drags those instead, and they set a column of the points. With ``stop_handles``
+        (:class:`StopHandles`) the reader drags those too, and they move frame sliders.
 
         With ``plot=None`` nothing is dragged: the points move only through the figure's
         column sliders (:class:`ColumnSlider`; the maps follow them), so that a :meth:`readout_table`
@@ -418,7 +489,9 @@ class Figure:
         src = self.source(points)
         params = {k: (v,) if isinstance(v, str) else tuple(v) for k, v in parameters.items()}
         self.drag = Drag(points, params, {c: np.asarray(src.data[c], dtype=float) for c in pinned},
-                         list(maps), handles, tool=plot is not None)
+                         list(maps), handles, stop_handles, tool=plot is not None)
+        if stop_handles is not None:
+            self._check_stop_handles(stop_handles)
         if plot is None:
             if handles is not None:
                 raise ValueError(f"figure {self.id!r}: handles need a plot to be dragged in")
@@ -434,12 +507,27 @@ class Figure:
             if handles.column not in src.data or len(dragged.data["x"]) + 1 != len(src.data[handles.column]):
                 raise ValueError(f"figure {self.id!r}: {len(dragged.data['x'])} handles set the column "
                                  f"{handles.column!r} of {points!r}, which needs one more entry")
-        tool = PointDrawTool(renderers=[renderer] if renderer else [r for r in plot.renderers
-                                                                     if r.data_source is dragged],
-                             add=False, drag=True)
+        renderers = [renderer] if renderer else [r for r in plot.renderers if r.data_source is dragged]
+        if stop_handles is not None:
+            renderers += [r for r in plot.renderers if r.data_source is self.sources[stop_handles.source]
+                          and hasattr(r.glyph, "size")][-1:]  # the markers, not a line through them
+        tool = PointDrawTool(renderers=renderers, add=False, drag=True)
         plot.add_tools(tool)
         plot.toolbar.active_tap = tool
         plot.toolbar.active_drag = tool
+
+    def _check_stop_handles(self, h: StopHandles) -> None:
+        sliders = {c.name: c for c in self.frame_controls if isinstance(c, Slider)}
+        if any(name not in sliders for name in h.sliders):
+            raise ValueError(f"figure {self.id!r}: stop handles move frame sliders of the figure; got {h.sliders}")
+        if h.source not in {m.target for m in self.drag.maps}:
+            raise ValueError(f"figure {self.id!r}: the stop handles {h.source!r} must be placed by a drag map "
+                             "(they follow the points)")
+        if len(self.source(h.source).data["x"]) != len(h.sliders):
+            raise ValueError(f"figure {self.id!r}: one stop handle per slider, got "
+                             f"{len(self.source(h.source).data['x'])} handles for {len(h.sliders)} sliders")
+        if any(sliders[name].extra for name in h.sliders):
+            raise ValueError(f"figure {self.id!r}: a slider moved by a stop handle takes no extra stops")
 
     def readout_table(self, source: str, sliders, text: Callable[..., str]):
         """Let the column sliders ``sliders`` (names) select the text of ``source`` in the static page.
@@ -509,33 +597,43 @@ class Figure:
 
     def map_matrices(self, m: LinearMap, values: dict | None = None) -> list[np.ndarray]:
         """The matrices of one map, one per entry of :meth:`map_frames`."""
-        return [np.asarray(m.matrix(**v) if callable(m.matrix) else m.matrix, dtype=float)
+        dtype = complex if m.complex_part else float
+        return [np.asarray(m.matrix(**v) if callable(m.matrix) else m.matrix, dtype=dtype)
                 for v in self.map_frames(m, values)]
 
     @staticmethod
     def map_offset(m: LinearMap, matrix: np.ndarray, values: dict | None = None) -> np.ndarray:
         """The offset of a map for a matrix (a function of the frame ``values`` if callable)."""
         if m.offset is None:
-            return np.zeros(matrix.shape[0])
+            return np.zeros(matrix.shape[0], dtype=matrix.dtype)
         offset = m.offset(**values) if callable(m.offset) else m.offset
-        return np.broadcast_to(np.asarray(offset, dtype=float), (matrix.shape[0],)).copy()
+        return np.broadcast_to(np.asarray(offset, dtype=matrix.dtype), (matrix.shape[0],)).copy()
 
     def matrix_sets(self, values: dict | None = None) -> tuple[list, list[int]]:
         """The drag maps' matrices as the browser reads them, and for each map its set.
 
         The x and y maps of a curve share their matrix: each distinct (matrix, offset) is one
         set, sent once (page weight). A set is ``[[flat matrix, rows, cols, offset], ...]`` with
-        one entry per frame, or the single entry for ``values``.
+        one entry per frame, or the single entry for ``values``. A complex matrix (and its offset)
+        is sent as its real parts followed by its imaginary parts.
         """
         sets, index_of, which = [], {}, []
         for m in self.drag.maps:
             key = (id(m.matrix), None if m.offset is None else id(m.offset))
             if key not in index_of:
                 index_of[key] = len(sets)
-                sets.append([[a.ravel(), a.shape[0], a.shape[1], self.map_offset(m, a, v)]
+                sets.append([[_flat(a), a.shape[0], a.shape[1], _flat(self.map_offset(m, a, v))]
                              for a, v in zip(self.map_matrices(m, values), self.map_frames(m, values))])
             which.append(index_of[key])
         return sets, which
+
+
+def _flat(a: np.ndarray) -> np.ndarray:
+    """A matrix or vector as the browser reads it: row-major, a complex one as real parts then
+    imaginary parts."""
+    if np.iscomplexobj(a):
+        return np.concatenate([a.real.ravel(), a.imag.ravel()])
+    return a.ravel()
 
 
 def same_values(a, b) -> bool:

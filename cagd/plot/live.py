@@ -6,6 +6,8 @@ only the static page's grid) can be chosen; the Bokeh layout is shown through
 ``cagd`` matrices as the static page: Python sends the matrices of the current control values
 and sends new ones whenever a control moves. A dragged point reaches Python through
 BokehModel, so the next control change computes with the points where the reader left them.
+Stop handles (an end tangent that chooses an angle) are handled by the same JavaScript, which
+moves a hidden Bokeh slider that the kernel follows with the ipywidget slider.
 """
 
 from __future__ import annotations
@@ -36,9 +38,11 @@ def widget(fig: Figure):
     def frame_values() -> dict:
         return {c.name: controls[c.name].value for c in fig.frame_controls}
 
-    drag = None
+    drag, hidden = None, {}
     if fig.drag is not None:
         drag = callbacks.drag(fig, models, [], [], fig.matrix_sets(frame_values()))
+        if fig.drag.stop_handles is not None:
+            hidden = _follow_stop_handles(fig, models, controls)
     elif fig.column_sliders:
         raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
 
@@ -55,6 +59,8 @@ def widget(fig: Figure):
                         points.data = dict(points.data, **{c.column: entries})
                 if fig.frame_controls:  # the drag's matrices for the new control values
                     drag.args = dict(drag.args, matrix_sets=fig.matrix_sets(values)[0])
+                for name, slider in hidden.items():  # what the stop handles compare with
+                    slider.value = controls[name].value
                 values.update(fig.drag_values(points.data))
             data = fig.compute(**values)
             for name, src in sources.items():
@@ -69,3 +75,25 @@ def widget(fig: Figure):
     box.cagd_sources = sources
     box.cagd_figure = fig
     return box
+
+
+
+def _follow_stop_handles(fig: Figure, models, controls: dict) -> dict:
+    """Stop handles in JupyterLab: the browser's js/stop_handles.js moves a hidden Bokeh slider
+    per handle (on the notebook's finer steps) to the nearest stop; its value reaches the kernel,
+    which moves the ipywidget slider, whose observer recomputes. Returns the hidden sliders, which
+    the redraw keeps at the ipywidgets' values."""
+    from bokeh.models import Slider as BokehSlider
+
+    h = fig.drag.stop_handles
+    by_name = {c.name: c for c in fig.frame_controls}
+    hidden, grids = {}, []
+    for name in h.sliders:
+        c = by_name[name]
+        step = c.live_step or c.step
+        grids.append([c.start + k * step for k in range(round((c.end - c.start) / step) + 1)])
+        hidden[name] = BokehSlider(start=c.start, end=c.end, step=step, value=controls[name].value, visible=False,
+                                   title=c.label, name=f"{fig.id}/stop-handle/{name}")
+        hidden[name].on_change("value", lambda _attr, _old, new, name=name: setattr(controls[name], "value", new))
+    callbacks.stop_handles(fig, models, [hidden[n] for n in h.sliders], grids)
+    return hidden

@@ -38,6 +38,21 @@ def html(fig: Figure) -> str:
             callbacks.column_slider(fig, models, c, widgets[c.name])
         if fig.table is not None:
             callbacks.readout_table(fig, models, widgets)
+        if fig.drag.stop_handles is not None:
+            names = fig.drag.stop_handles.sliders
+            callbacks.stop_handles(fig, models, [widgets[n] for n in names],
+                                   [next(c for c in fig.frame_controls if c.name == n).widget_grid for n in names])
+        # sources no map draws (a readout, graphs that depend on the controls only) are frames
+        drawn = {m.target for m in fig.drag.maps} | {fig.drag.points}
+        chosen = [name for name in fig.sources if name not in drawn]
+        if frame_widgets and chosen:
+            packed, listed = pack_frames(changing_columns(fig.frames(), chosen))
+            if packed or listed:
+                frames = CustomJS(args=dict(controls=frame_widgets, grids=grids, packed=packed, listed=listed,
+                                            sources={name: models.sources[name] for name in chosen}),
+                                  code=code("frames"))
+                for w in frame_widgets:
+                    w.js_on_change("value", frames)
     elif fig.column_sliders:
         raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
     elif frame_widgets:

@@ -639,7 +639,8 @@ def _cagd_probe(fid):
               if (m := layout.select_one({"name": f"{fid}/camera/{k}"})) is not None}  # a 3-D view's
     sources = {n: {c: [float(v) for v in s.data[c]] for c in ("x", "y", "z") if c in s.data}
                for n, s in boxes[0].cagd_sources.items()}
-    print(json.dumps({"boxes": len(boxes), "camera": camera, "sources": sources}))
+    controls = {n: w.value for n, w in boxes[0].cagd_controls.items() if isinstance(w.value, (int, float))}
+    print(json.dumps({"boxes": len(boxes), "camera": camera, "sources": sources, "controls": controls}))
 _cagd_probe(%r)
 del _cagd_probe
 """
@@ -997,7 +998,9 @@ _MOVED_AT_JS = """
 def test_live_ph_figures_in_jupyterlab():
     """The PH chapter live, every figure (S0.2-S0.6). (1) S0.6: the angle slider of r'(0) of the
     Hermite figure one step right (45° to 50°, a value the static page has no frame for): the
-    kernel's ``compute`` must put cagd's good PH quintic for 50° into the browser. (2) S0.2: a
+    kernel's ``compute`` must put cagd's good PH quintic for 50° into the browser; then the end
+    point p1 dragged (the browser places the curves) and the tangent handle of r'(0) dragged (the
+    kernel moves the angle to the nearest 5° and recomputes). (2) S0.2: a
     preimage point of the PH cubic dragged with the mouse: the browser multiplies the dragged
     points in pairs (LinearMap products, js/drag.js), the curve must be cagd's PH cubic of the
     new preimage, and the kernel's copy of the figure holds the dragged points. (3) S0.3: the
@@ -1010,8 +1013,9 @@ def test_live_ph_figures_in_jupyterlab():
     good_source = f"{PH_HERMITE_FIGURE}/good"
     curve_source, points_source = f"{PH_CUBIC_FIGURE}/curve", f"{PH_CUBIC_FIGURE}/points"
 
-    def good_at(theta0, theta1=-45.0):
-        p0, p1, d0, d1 = ph_curves._hermite_data(theta0, theta1)
+    def good_at(theta0, theta1=-45.0, ends=ph_curves.HERMITE_ENDS):
+        p0, p1 = complex(*ends[0]), complex(*ends[1])
+        d0, d1 = (1.5 * (p1 - p0) * np.exp(1j * np.radians(a)) for a in (theta0, theta1))
         return bernstein.evaluate(ph.good_hermite_quintic(p0, p1, d0, d1).points, ph_curves.T_FRAMES)
 
     def scenario(page, wait, remaining):
@@ -1031,6 +1035,47 @@ def test_live_ph_figures_in_jupyterlab():
         page.wait_for_timeout(300)
         moved = page.evaluate(_SOURCE_JS, good_source)
         np.testing.assert_allclose(_xy(moved[0]), good_at(50.0), rtol=0, atol=1e-12)
+
+        # (1b) drag the end point p1: the browser places the curves of the chord 0 -> 1 on the
+        # new ends (js/drag.js, a complex matrix times the ends): cagd's good quintic of the new data
+        plot = f"{PH_HERMITE_FIGURE}/drag-plot"
+        ends_name = f"{PH_HERMITE_FIGURE}/points"
+        handles_name = f"{PH_HERMITE_FIGURE}/tangent handles"
+        page.evaluate(_SCROLL_TO_PLOT_JS, plot)
+        before = page.evaluate(_SOURCE_JS, good_source)[0]
+        _drag_with_mouse(page, _settled_point_xy(page, plot, ends_name, 1), -1, -1)
+        wait(f"{good_source!r} follows the drag of p1", _MOVED_AT_JS, 30,
+             arg=[good_source, 60, [before["x"][60], before["y"][60]]], polling=100)
+        page.wait_for_timeout(500)
+        ends = _xy(page.evaluate(_SOURCE_JS, ends_name)[0])
+        assert not np.allclose(ends[1], ph_curves.HERMITE_ENDS[1]), "the drag did not move p1"
+        np.testing.assert_allclose(_xy(page.evaluate(_SOURCE_JS, good_source)[0]), good_at(50.0, ends=ends),
+                                   rtol=0, atol=1e-9)
+
+        # (1c) drag the tangent handle of r'(0): the browser picks the nearest 5° stop, the kernel
+        # moves the angle slider there and recomputes; the handle sits on its stop
+        before = page.evaluate(_SOURCE_JS, handles_name)[0]
+        readout = _figure_slider(page, remaining, PH_HERMITE_FIGURE, "angle of r′(0)").locator(".widget-readout")
+        page.evaluate(_SCROLL_TO_PLOT_JS, plot)
+        _drag_with_mouse(page, _settled_point_xy(page, plot, handles_name, 0), 1, 1)
+        wait("the kernel moves the angle slider of r'(0)", "(el) => Math.abs(parseFloat(el.textContent) - 50) > 1e-9",
+             30, arg=readout.element_handle())
+        # (while the handle moved, the kernel may have been sent several angles: wait until the
+        # page shows what the kernel computed for its last one)
+        deadline = time.monotonic() + remaining(20)
+        while True:
+            page.wait_for_timeout(500)
+            theta0 = _kernel_state(page, PH_HERMITE_FIGURE)["controls"]["theta0"]
+            shown = _xy(page.evaluate(_SOURCE_JS, handles_name)[0])
+            good = _xy(page.evaluate(_SOURCE_JS, good_source)[0])
+            if np.allclose(good, good_at(theta0, ends=ends), rtol=0, atol=1e-9) or time.monotonic() > deadline:
+                break
+        assert theta0 != 50.0 and theta0 % 5 == 0, theta0
+        p0, p1 = complex(*ends[0]), complex(*ends[1])
+        stop = p0 + 0.5 * (p1 - p0) * np.exp(1j * np.radians(theta0))  # p0 + r'(0)/3
+        np.testing.assert_allclose(shown[0], [stop.real, stop.imag], rtol=0, atol=1e-9)
+        assert not np.allclose(shown[0], [before["x"][0], before["y"][0]])
+        np.testing.assert_allclose(good, good_at(theta0, ends=ends), rtol=0, atol=1e-9)
 
         # (2) drag preimage point w1 of the PH cubic
         plot = f"{PH_CUBIC_FIGURE}/drag-plot"

@@ -113,6 +113,18 @@ def _expected(fig, shown: dict) -> dict:
     return fig.compute(**values)
 
 
+def _assert_shows(fig, shown: dict, expected: dict, where: str) -> None:
+    """The page shows compute's data: what the browser computes from cagd matrices (a drag) to
+    float64 rounding, frames (float32 in the page) to float32 rounding. A drag figure's sources
+    that no map draws (a readout, graphs of the controls only) are frames too."""
+    if fig.drag is None:
+        assert_same_sources(shown, expected, where, rtol=2e-6, atol=2e-6)
+        return
+    drawn = {m.target for m in fig.drag.maps} | {fig.drag.points}
+    assert_same_sources(shown, {k: v for k, v in expected.items() if k in drawn}, where, rtol=1e-9, atol=1e-12)
+    assert_same_sources(shown, {k: v for k, v in expected.items() if k not in drawn}, where, rtol=2e-6, atol=2e-6)
+
+
 def _same_expectation(a: dict, b: dict) -> bool:
     """True when cagd gives the same data for both states (a control without effect there,
     such as η for a GC1 join)."""
@@ -236,9 +248,7 @@ def test_every_slider_and_menu_changes_the_figure_to_cagds_values(browser, serve
                     if not _same_expectation(_expected(fig, before), _expected(fig, after)):
                         assert after["sources"] != before["sources"], f"{where}: nothing was redrawn"
                     expected = _expected(fig, after)
-                    # frames are float32, drags are computed in float64 by the browser
-                    tol = 2e-6 if fig.drag is None else 1e-9
-                    assert_same_sources(after["sources"], expected, where, rtol=tol, atol=tol)
+                    _assert_shows(fig, after["sources"], expected, where)
                     for source, text in after["readouts"].items():  # the line of text follows too
                         assert html.unescape(text) == expected[source]["text"][0], where
                     moved += 1
@@ -248,11 +258,25 @@ def test_every_slider_and_menu_changes_the_figure_to_cagds_values(browser, serve
     assert moved >= 10  # Chapter 2 alone has more than ten controls
 
 
-def _drag_target(fig, index, xy_data):
+def _drag_target(fig, moving, index, xy_data, shown):
     """Where to drop dragged point ``index`` (data coordinates) and how to move: free points go
-    up or down; a handle goes along its track, a quarter of the way toward the farther end."""
+    up or down; a handle goes along its track, a quarter of the way toward the farther end; a
+    stop handle (an end tangent, S0.6) to the stop of its slider two stops away."""
+    stop_handles = fig.drag.stop_handles
+    if stop_handles is not None and moving == stop_handles.source:
+        slider = next(c for c in fig.frame_controls if c.name == stop_handles.sliders[index])
+        points = shown["sources"][fig.drag.points]
+        k = stop_handles.nearest(index, slider.grid, points, xy_data)
+        z = np.asarray(points["x"]) + 1j * np.asarray(points["y"])
+        stops = stop_handles.track(index, slider.grid) @ z
+        plot = fig.layout.select_one({"name": f"{fig.id}/drag-plot"})
+        (x0, x1), (y0, y1) = (plot.x_range.start, plot.x_range.end), (plot.y_range.start, plot.y_range.end)
+        inside = [j for j in sorted(range(len(stops)), key=lambda j: (abs(abs(j - k) - 2), j))
+                  if j != k and x0 + 0.05 < stops[j].real < x1 - 0.05 and y0 + 0.05 < stops[j].imag < y1 - 0.05]
+        assert inside, f"{fig.id}: no other stop of handle {index} lies in the plot"
+        return np.array([stops[inside[0]].real, stops[inside[0]].imag])
     handles = fig.drag.handles
-    if handles is None:
+    if handles is None or moving != handles.source:
         return None
     track = handles.tracks[index]
     k = int(np.argmin(((track - xy_data) ** 2).sum(axis=1)))
@@ -272,12 +296,16 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                 # the reader drags the points, or the handles that set one of their columns; in a
                 # 3-D view, the projected net points ("screen/points"), which lift the world heights
                 in_3d = getattr(fig, "view", None) is not None
-                moving = fig.drag.points if fig.drag.handles is None else fig.drag.handles.source
+                first = fig.drag.points if fig.drag.handles is None else fig.drag.handles.source
                 if in_3d:
-                    moving = "screen/points"
-                n_points = len(fig.sources[fig.drag.points if in_3d else moving].data["x"])
+                    first = "screen/points"
+                n_points = len(fig.sources[fig.drag.points if in_3d else first].data["x"])
+                moves = [(first, i) for i in range(n_points)]
+                if fig.drag.stop_handles is not None:  # the end tangents of S0.6, beside its points
+                    h = fig.drag.stop_handles
+                    moves += [(h.source, i) for i in range(len(h.sliders))]
                 page.evaluate("n => cagdFindView(n).el.scrollIntoView({block: 'center'})", f"{fid}/drag-plot")
-                for index in range(n_points):
+                for moving, index in moves:
                     before = page.evaluate("p => cagdRead(p)", fid)
                     to_screen = """([fid, x, y]) => {
                         const v = cagdFindView(fid + '/drag-plot');
@@ -285,7 +313,7 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                         return [r.left + v.frame.x_scale.compute(x), r.top + v.frame.y_scale.compute(y)]; }"""
                     here = [before["sources"][moving]["x"][index], before["sources"][moving]["y"][index]]
                     xy = page.evaluate(to_screen, [fid, *here])
-                    target = _drag_target(fig, index, np.array(here))
+                    target = _drag_target(fig, moving, index, np.array(here), before)
                     if in_3d:  # straight up or down on the screen: the height changes
                         direction = 1 if index % 2 else -1
                         path = [(xy[0], xy[1] + direction * 20), (xy[0], xy[1] + direction * 45)]
@@ -309,8 +337,9 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                     expected_during = _expected(fig, during)
                     if fig.drag.handles is not None:  # a handle snaps to its stop only when released
                         expected_during.pop(fig.drag.handles.source)
-                    assert_same_sources(during["sources"], expected_during, f"{fid} point {index} while dragging",
-                                        rtol=1e-9, atol=1e-12)
+                    if fig.drag.stop_handles is not None and moving == fig.drag.stop_handles.source:
+                        expected_during.pop(moving)  # held by the pointer until released
+                    _assert_shows(fig, during["sources"], expected_during, f"{fid} point {index} while dragging")
                     page.mouse.up()
                     page.wait_for_timeout(150)
                     after = page.evaluate("p => cagdRead(p)", fid)
@@ -324,11 +353,16 @@ def test_every_draggable_point_moves_the_figure_to_cagds_values(browser, server,
                     if in_3d:  # the dragged point's world height changed, and only its height
                         changed = [i for i, (a, b) in enumerate(zip(points_before["z"], points_after["z"])) if a != b]
                         assert changed == [index], f"{where}: heights changed at {changed}"
-                    if fig.drag.handles is not None:  # the handle sits on a stop of its track
-                        stops = fig.drag.handles.tracks[index]
+                    if fig.drag.handles is not None and moving == fig.drag.handles.source:
+                        stops = fig.drag.handles.tracks[index]  # the handle sits on a stop of its track
                         assert np.min(np.abs(stops - [moved_after["x"][index], moved_after["y"][index]])
                                       .sum(axis=1)) < 1e-12, where
-                    assert_same_sources(after["sources"], _expected(fig, after), where, rtol=1e-9, atol=1e-12)
+                    if target is not None and fig.drag.stop_handles is not None:  # its slider moved there
+                        name = fig.drag.stop_handles.sliders[index]
+                        assert after["controls"][name] != before["controls"][name], where
+                        np.testing.assert_allclose([moved_after["x"][index], moved_after["y"][index]], target,
+                                                   atol=1e-9, err_msg=where)
+                    _assert_shows(fig, after["sources"], _expected(fig, after), where)
                     dragged += 1
             assert not problems, "\n".join(problems)
         finally:
@@ -359,6 +393,8 @@ def test_every_draggable_point_also_moves_from_the_keyboard(browser, server, sit
                         panel.locator("select").select_option(str(index))
                         for direction in ("up", "right"):
                             panel.locator(f'button[data-direction="{direction}"]').press("Enter")
+                            page.wait_for_function("el => !el.dataset.busy", arg=panel.element_handle(),
+                                                   timeout=10000)
                             after = page.evaluate("p => cagdRead(p)", fid)
                             if after["sources"][source] != before["sources"][source]:
                                 break
@@ -368,7 +404,7 @@ def test_every_draggable_point_also_moves_from_the_keyboard(browser, server, sit
                         for column in fig.drag.pinned:
                             assert (after["sources"][fig.drag.points][column]
                                     == before["sources"][fig.drag.points][column]), where
-                        assert_same_sources(after["sources"], _expected(fig, after), where, rtol=1e-9, atol=1e-12)
+                        _assert_shows(fig, after["sources"], _expected(fig, after), where)
                         moved += 1
             assert not problems, "\n".join(problems)
         finally:

@@ -6,16 +6,20 @@ and σ(t) = sum_(j<=k) c'_jk(t) Re(w_j conj w_k). So a drag of the preimage poin
 :class:`~cagd.plot.figure.LinearMap` of *products*: cagd computes the real matrices of the
 c_jk (by polarization: the curve of the real preimage e_j + e_k minus those of e_j and e_k),
 and the browser multiplies them by the products of the dragged points. Hermite
-interpolation involves square roots, so that figure chooses among precomputed frames.
+interpolation involves square roots: that figure chooses among curves precomputed for the
+chord from 0 to 1 (frames of the two end angles) and places them on the dragged end points by
+a similarity, a complex matrix times the end points.
 """
 
 from __future__ import annotations
+
+import functools
 
 import numpy as np
 
 from ... import bernstein, curves, ph, rational
 from .. import parts, style
-from ..figure import Figure, LinearMap, Slider, register
+from ..figure import Figure, LinearMap, Slider, StopHandles, register
 
 T = parts.T
 #: fewer samples where a figure holds many frames of several curves (page weight)
@@ -289,34 +293,76 @@ HERMITE_COLORS = [style.PALETTE["blue"], style.PALETTE["orange"], style.PALETTE[
 HERMITE_DASHES = ["solid", "dashed", "dotdash", "dotted"]
 
 
-def _hermite_data(theta0, theta1):
-    """End points 0 and 1, end derivatives of length 1.5 at angles θ0, θ1 (degrees) to the chord."""
-    d0 = 1.5 * np.exp(1j * np.radians(theta0))
-    d1 = 1.5 * np.exp(1j * np.radians(theta1))
+HERMITE_ENDS = np.array([[0.0, 0.0], [1.0, 0.0]])
+TANGENT_LENGTH = 1.5  # |r'(0)| = |r'(1)| = 1.5 |p1 − p0|
+
+
+def _in_chord_frame(theta0, theta1):
+    """The Hermite data of the chord from 0 to 1: end derivatives of length 1.5 at the angles
+    θ0, θ1 (degrees) to the chord."""
+    d0 = TANGENT_LENGTH * np.exp(1j * np.radians(theta0))
+    d1 = TANGENT_LENGTH * np.exp(1j * np.radians(theta1))
     return 0j, 1 + 0j, d0, d1
+
+
+def _tangent_handle(i: int, theta) -> list:
+    """Tangent handle i, p0 + d0/3 (i = 0) or p1 − d1/3 (i = 1), as the complex coefficients of
+    (p0, p1): p0 + (p1 − p0) s = (1 − s) p0 + s p1."""
+    s = TANGENT_LENGTH / 3 * np.exp(1j * np.radians(theta))
+    s = s if i == 0 else 1 - s
+    return [1 - s, s]
+
+
+@functools.cache
+def _hermite_in_chord_frame(theta0, theta1):
+    """cagd's four quintics, the good one and the cubic for the chord 0 -> 1 (one frame)."""
+    p0, p1, d0, d1 = _in_chord_frame(theta0, theta1)
+    found = ph.hermite_quintics(p0, p1, d0, d1)
+    good = ph.good_hermite_quintic(p0, p1, d0, d1)
+    cubic = bernstein.cubic_hermite(np.array([0.0, 0.0]), np.array([1.0, 0.0]),
+                                    np.array([d0.real, d0.imag]), np.array([d1.real, d1.imag]))
+    return found, good, cubic
+
+
+def _similarity(points) -> np.ndarray:
+    """Control points s_k of the chord 0 -> 1 as rows [1 − s_k, s_k]: p0 + (p1 − p0) s_k."""
+    s = np.asarray(points)[:, 0] + 1j * np.asarray(points)[:, 1]
+    return np.column_stack([1 - s, s])
 
 
 @register("S0.6-hermite")
 def hermite_figure(theta0: float = 45.0, theta1: float = -45.0):
-    """S0.6: the four PH quintic Hermite interpolants, the good one, and the cubic Hermite curve."""
+    """S0.6: the four PH quintic Hermite interpolants, the good one, and the cubic Hermite curve,
+    with draggable end points and end tangents."""
 
-    def compute(theta0, theta1):
-        p0, p1, d0, d1 = _hermite_data(theta0, theta1)
+    def compute(theta0, theta1, points=HERMITE_ENDS):
+        ends = np.asarray(points, dtype=float)
+        p0, p1 = complex(*ends[0]), complex(*ends[1])
+        d0 = TANGENT_LENGTH * (p1 - p0) * np.exp(1j * np.radians(theta0))
+        d1 = TANGENT_LENGTH * (p1 - p0) * np.exp(1j * np.radians(theta1))
         found = ph.hermite_quintics(p0, p1, d0, d1)
         good = ph.good_hermite_quintic(p0, p1, d0, d1)
-        out = {f"quintic {i}": parts.xy(bernstein.evaluate(c.points, T_FRAMES)) for i, c in enumerate(found)}
-        out["good"] = parts.xy(bernstein.evaluate(good.points, T_FRAMES))
-        cubic = bernstein.cubic_hermite(np.array([0.0, 0.0]), np.array([1.0, 0.0]),
-                                        np.array([d0.real, d0.imag]), np.array([d1.real, d1.imag]))
-        out["cubic"] = parts.xy(bernstein.evaluate(cubic, T_FRAMES))
-        out["tangents"] = parts.xy([[0, 0], [d0.real / 3, d0.imag / 3], [np.nan, np.nan],
-                                    [1 - d1.real / 3, -d1.imag / 3], [1, 0]])
+        cubic = bernstein.cubic_hermite(ends[0], ends[1], np.array([d0.real, d0.imag]),
+                                        np.array([d1.real, d1.imag]))
+        out = {"points": parts.xy(ends)}
         for i, c in enumerate(found):
+            out[f"quintic {i} points"] = parts.xy(c.points)
+            out[f"quintic {i}"] = parts.xy(bernstein.evaluate(c.points, T_FRAMES))
+        out["good points"] = parts.xy(good.points)
+        out["good"] = parts.xy(bernstein.evaluate(good.points, T_FRAMES))
+        out["cubic points"] = parts.xy(cubic)
+        out["cubic"] = parts.xy(bernstein.evaluate(cubic, T_FRAMES))
+        out["tangents"] = parts.xy([cubic[0], cubic[1], [np.nan, np.nan], cubic[2], cubic[3]])
+        out["tangent handles"] = parts.xy(cubic[1:3])
+        # the turning of the tangent and the table do not change when the data are moved, turned
+        # or scaled (bending energy aside, given for a chord of length 1): the chord 0 -> 1
+        unit, unit_good, _ = _hermite_in_chord_frame(theta0, theta1)
+        for i, c in enumerate(unit):
             turns = ph.tangent_angle(c.w, T_FRAMES) / (2 * np.pi) if np.isfinite(c.rotation_index) else \
                 np.full(len(T_FRAMES), np.nan)
             out[f"angle {i}"] = {"x": T_FRAMES, "y": turns - turns[0]}
         lines = [f"{i}: {c.label}: R = {c.rotation_index:.3f}, E = {c.bending_energy:.3g}"
-                 + ("  ← good" if c.label == good.label else "") for i, c in enumerate(found)]
+                 + ("  ← good" if c.label == unit_good.label else "") for i, c in enumerate(unit)]
         out["label"] = {"text": ["\n".join(lines)]}
         return out
 
@@ -324,22 +370,26 @@ def hermite_figure(theta0: float = 45.0, theta1: float = -45.0):
     fig = Figure("S0.6-hermite", compute,
                  [Slider("theta0", "angle of r′(0)", value=theta0, **stops),
                   Slider("theta1", "angle of r′(1)", value=theta1, **stops)],
-                 caption="First-order Hermite interpolation from (0, 0) to (1, 0) with end "
-                         "derivatives of length 1.5 at the chosen angles to the chord. The four PH quintics that "
-                         "meet the data (thin, numbered as in the table) come from the two signs of "
-                         "w2 = ±√r′(1) and of the root for w1; the good one (thick, pale) has the "
-                         "least absolute rotation index. Black dashes: the ordinary cubic Hermite "
-                         "curve of the same data; black bars: the end derivatives divided by 3. The table gives "
-                         "each quintic's absolute rotation index R and bending energy E. Right: "
-                         "how far the tangent of each quintic has turned; the rotation index is the "
-                         "total up-and-down travel of its graph. The other three make small loops "
-                         "near the ends, where they turn through a full circle.",
-                 alt="Four thin curves of different colours and dash patterns from (0,0) to (1,0), "
-                     "some with loops; one of them traced again by a thick pale line; a black dashed "
-                     "cubic; short black segments showing the end tangents. Right: the tangent angle "
-                     "of each quintic against t, in the same colours. Two sliders set the "
-                     "angles of the end derivatives.")
-    p = parts.xy_plot("four PH quintic interpolants", (-0.45, 1.45), (-0.75, 0.75), equal_aspect=True)
+                 caption="First-order Hermite interpolation: drag the end points (round) and the "
+                         "tangent handles (square). The end derivatives have length 1.5 |p1 − p0| at the "
+                         "angles to the chord that the sliders show; a tangent handle sits at p0 + r′(0)/3 "
+                         "or p1 − r′(1)/3 and, dropped, picks the nearest angle (45° steps in this page). The "
+                         "four PH quintics that meet the data (thin, numbered as in the table) come from "
+                         "the two signs of w2 = ±√r′(1) and of the root for w1; the good one (thick, "
+                         "pale) has the least absolute rotation index. Black dashes: the ordinary cubic "
+                         "Hermite curve of the same data, whose control polygon the end points and "
+                         "handles form. The table gives each quintic's absolute rotation index R and "
+                         "bending energy E (for a chord of length 1: E scales as 1/|p1 − p0|). Right: how "
+                         "far the tangent of each quintic has turned; the rotation index is the total "
+                         "up-and-down travel of its graph. Moving or turning the data moves and turns "
+                         "the four curves with them: PH Hermite interpolation is similarity-invariant.",
+                 alt="Four thin curves of different colours and dash patterns between two round "
+                     "draggable end points, some with loops; one of them traced again by a thick pale "
+                     "line; a black dashed cubic; two square draggable handles on short black segments "
+                     "showing the end tangents. Right: the tangent angle of each quintic against t, in "
+                     "the same colours. Two sliders set the angles of the end derivatives to the chord.")
+    p = parts.xy_plot("drag the ends and the tangent handles", (-0.45, 1.45), (-0.75, 0.75),
+                      equal_aspect=True, tools="reset,save")
     p.line("x", "y", source=fig.source("good"), color=style.PALETTE["sky"], line_width=9, alpha=0.5,
            legend_label="good one")
     for i in range(4):
@@ -348,6 +398,10 @@ def hermite_figure(theta0: float = 45.0, theta1: float = -45.0):
     p.line("x", "y", source=fig.source("cubic"), color=style.POLYGON, line_width=2, line_dash="dashed",
            legend_label="cubic Hermite")
     p.line("x", "y", source=fig.source("tangents"), color=style.POLYGON, line_width=3)
+    ends = p.scatter("x", "y", source=fig.source("points"), color=style.POLYGON, fill_color="white",
+                     line_width=2, size=style.POINT_SIZE + 2, legend_label="end points")
+    p.scatter("x", "y", source=fig.source("tangent handles"), marker="square", size=style.POINT_SIZE + 2,
+              color=style.SECOND, fill_color="white", line_width=3, legend_label="tangent handles")
     style.legend_below(p, ncols=3)
     q = style.new_plot("tangent angle θ(t) − θ(0), in turns", x_range=(-0.02, 1.02), x_label="t",
                        y_label="turns")
@@ -355,5 +409,31 @@ def hermite_figure(theta0: float = 45.0, theta1: float = -45.0):
         q.line("x", "y", source=fig.source(f"angle {i}"), color=HERMITE_COLORS[i], line_width=2,
                line_dash=HERMITE_DASHES[i])
     parts.guide(q, 0.0)
+
+    # The browser places every curve on the dragged end points by the similarity
+    # z -> p0 + (p1 − p0) z of the curves cagd computed for the chord 0 -> 1 (frames of the
+    # two angles), then draws each from its control points with one Bernstein matrix.
+    def placed(name):  # the matrix of a curve's control points, as a function of the angles
+        def matrix(theta0, theta1):
+            found, good, cubic = _hermite_in_chord_frame(theta0, theta1)
+            points = {"good": good.points, "cubic": cubic, **{f"quintic {i}": c.points for i, c in enumerate(found)}}
+            return _similarity(points[name])
+        return matrix
+
+    maps = []
+    for name in [*(f"quintic {i}" for i in range(4)), "good", "cubic"]:
+        matrix = placed(name)  # one function for the x and y maps: their matrices are sent once
+        maps += [LinearMap(f"{name} points", c, matrix, input=("x", "y"), complex_part=part)
+                 for c, part in (("x", "real"), ("y", "imag"))]
+    quintic_basis = bernstein.basis_matrix(5, T_FRAMES)  # one matrix for the five quintics
+    for name in [*(f"quintic {i}" for i in range(4)), "good"]:
+        maps += [LinearMap(name, c, quintic_basis, input=c, from_source=f"{name} points") for c in ("x", "y")]
+    selections = {"cubic": bernstein.basis_matrix(3, T_FRAMES),
+                  "tangents": np.array([[1, 0, 0, 0], [0, 1, 0, 0], [np.nan] * 4, [0, 0, 1, 0], [0, 0, 0, 1.0]]),
+                  "tangent handles": np.array([[0, 1, 0, 0], [0, 0, 1, 0.0]])}
+    for name, matrix in selections.items():
+        maps += [LinearMap(name, c, matrix, input=c, from_source="cubic points") for c in ("x", "y")]
+    fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=ends,
+                  stop_handles=StopHandles("tangent handles", ("theta0", "theta1"), _tangent_handle))
     fig.layout = fig.with_readout("label", style.side_by_side(p, q), preformatted=True)
     return fig

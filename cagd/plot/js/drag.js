@@ -6,7 +6,15 @@
 // With products ("real", "imag", "real_conj", "abs"), input is a pair of columns read as complex
 // points z_j = x_j + i y_j, and v is Re(z_j z_k), Im(z_j z_k), Re(z_j conj z_k) or |z_j||z_k|
 // for j <= k in the order (0,0), (0,1), ..., (0,n), (1,1), ... (LinearMap.vector in Python).
-// args: points, pinned {column: values}, maps [[target, column, set, input, weights, products]],
+// With part ("real", "imag") the matrix is complex (real parts, then imaginary parts) and
+// multiplies the complex points; the column is that part of M z + offset.
+// A map with a source reads its input from that source, the target of an earlier map (with
+// the values just computed), instead of the points: control points placed by one map, a curve
+// drawn from them by the next.
+// A target the reader holds (target.cagd_held, set by js/stop_handles.js while a handle is
+// dragged) is left where the pointer puts it: the drag tool moves it by pointer differences.
+// args: points, pinned {column: values},
+//       maps [[target, column, set, input, weights, products, part, source]],
 //       matrix_sets [[[flat matrix, rows, cols, offset], ...per frame]], controls, grids
 const data = points.data;
 let moved = false;
@@ -17,6 +25,14 @@ for (const [col, fixed] of (pinned instanceof Map ? pinned : Object.entries(pinn
   }
 }
 const k = frame_index(controls, grids);
+// Nothing to redraw when neither the points nor the frame changed: a drag tool with several
+// renderers signals "change" on every source while it moves one (a stop handle would be put
+// back on its stop before its own callback could hold it). points.cagd_state = null forces it.
+const columns = JSON.stringify(Object.keys(data).map(c => Array.from(data[c])));
+const state = k + ":" + columns;
+if (state === points.cagd_state) return;
+points.cagd_state = state;
+points.cagd_columns = columns;  // the points the maps were last computed for (js/stop_handles.js)
 const updates = new Map();
 function products_of(kind, re, im) {
   const v = [];
@@ -30,12 +46,29 @@ function products_of(kind, re, im) {
   }
   return v;
 }
-for (const [target, column, set, input, weights, products] of maps) {
+for (const [target, column, set, input, weights, products, part, source] of maps) {
+  if (target.cagd_held) continue;
   const matrices = matrix_sets[set];
   const [matrix, rows, cols, offset] = matrices[matrices.length > 1 ? k : 0];
-  const v = products ? products_of(products, data[input[0]], data[input[1]]) : data[input];
-  const w = weights === null ? null : data[weights];
+  const from = source ? (updates.has(source) ? updates.get(source) : source.data) : data;
   const out = new Float64Array(rows);
+  if (part) {  // complex: column = part of (M z + offset)
+    const x = from[input[0]], y = from[input[1]], im = rows * cols;
+    for (let r = 0; r < rows; r++) {
+      let re_sum = offset[r], im_sum = offset[rows + r];
+      for (let c = 0; c < cols; c++) {
+        const a = matrix[r * cols + c], b = matrix[im + r * cols + c];
+        re_sum += a * x[c] - b * y[c];
+        im_sum += a * y[c] + b * x[c];
+      }
+      out[r] = part === "real" ? re_sum : im_sum;
+    }
+    if (!updates.has(target)) updates.set(target, Object.assign({}, target.data));
+    updates.get(target)[column] = out;
+    continue;
+  }
+  const v = products ? products_of(products, from[input[0]], from[input[1]]) : from[input];
+  const w = weights === null ? null : from[weights];
   for (let r = 0; r < rows; r++) {
     let num = 0, den = 0;
     for (let c = 0; c < cols; c++) {
