@@ -202,17 +202,87 @@ def test_live_widgets_put_cagd_values_into_the_sources(fid):
 
 @pytest.mark.parametrize("fid", [f for f in FIGURE_IDS if REGISTRY[f]().controls and REGISTRY[f]().drag is None])
 def test_packed_frames_hold_every_frame(fid):
-    """The page keeps equal-length numeric columns of all frames in one float32 array (row k =
-    frame k) and the rest in lists: reading row k back gives frame k's data, to float32."""
+    """The page keeps equal-length numeric columns of all frames as one array of 16-bit codes
+    (differences of levels from frame to frame) and the rest in float32 lists: unpacking row k
+    gives frame k's data within half a level of the column's range, NaN where it is NaN."""
     fig = REGISTRY[fid]()
     frames = fig.frames()
-    packed, listed = static.pack_frames(static.changing_columns(frames, list(fig.sources)))
-    assert all(a.dtype == np.float32 and a.size == len(frames) * n for _, _, a, n in packed)
+    packed, listed, ragged = static.pack_frames(static.changing_columns(frames, list(fig.sources)))
+    assert all(codes.dtype == np.int16 and codes.size == len(frames) * n for _, _, codes, n, _, _ in packed)
+    for name, column, codes, lo, step, lengths, counts in ragged:  # arrays of different lengths
+        assert codes.dtype == np.int16 and len(counts) == len(frames)
+        for k, got in enumerate(static.unpack_ragged(codes, lo, step, lengths, counts)):
+            want = frames[k][name][column]
+            assert_same_columns({column: got}, {column: want}, rtol=0, atol=step / 2 * (1 + 1e-9) + 1e-15)
+    for name, column, codes, n, lo, step in packed:
+        values = static.unpack_column(codes, n, lo, step)
+        want = np.stack([np.asarray(f[name][column], float) for f in frames])
+        finite = want[np.isfinite(want)]
+        span = finite.max() - finite.min() if finite.size else 0.0
+        assert step * static.LEVELS == pytest.approx(span, rel=1e-12) or span == 0
+        np.testing.assert_array_equal(np.isnan(values), np.isnan(want))
+        np.testing.assert_allclose(values, want, rtol=0, atol=span / static.LEVELS / 2 * (1 + 1e-9) + 1e-15)
     for k in sorted({0, len(frames) // 2, len(frames) - 1}):
-        for name, column, stacked, n in packed:
-            np.testing.assert_allclose(stacked[k * n:(k + 1) * n], frames[k][name][column], rtol=1e-6, atol=1e-6)
         for name, column, values in listed:
             assert_same_columns({column: values[k]}, {column: frames[k][name][column]}, rtol=1e-6, atol=1e-6)
+
+
+def test_packed_columns_survive_wide_jumps_nan_and_constant_columns():
+    """Levels are differences modulo 2**16 from frame to frame: a jump across the whole range,
+    NaN codes and a constant column come back as they were."""
+    values = np.array([[0.0, 1.0, np.nan, 5.0], [1.0, 0.0, 2.0, 5.0], [0.0, np.nan, -3.0, 5.0]])
+    codes, lo, step = static.pack_column(values)
+    got = static.unpack_column(codes, 4, lo, step)
+    np.testing.assert_array_equal(np.isnan(got), np.isnan(values))
+    np.testing.assert_allclose(got, values, rtol=0, atol=step / 2 * (1 + 1e-9))
+    assert static.pack_column(np.array([[1.0, np.inf]])) is None  # sent as it is
+    ragged = [np.array([0.0, 2.0]), [np.array([1.0]), np.array([np.nan, 3.0, 0.5])], np.array([4.0, 1.0, 0.0])]
+    codes, lo, step, lengths, counts = static.pack_ragged(ragged)
+    got = static.unpack_ragged(codes, lo, step, lengths, counts)
+    assert list(lengths) == [2, 1, 3, 3] and list(counts) == [-1, 2, -1]
+    np.testing.assert_allclose(got[0], ragged[0], atol=step / 2)
+    np.testing.assert_allclose(got[1][1], ragged[1][1], atol=step / 2)
+    assert np.isnan(got[1][1][0]) and static.pack_ragged([np.array([1.0]), ["a"]]) is None
+
+
+def test_frames_js_unpacks_as_the_python_reference(tmp_path):
+    """js/frames.js adds the codes up (modulo 2**16) and scales them as static.unpack_column."""
+    import json
+
+    from cagd.plot.js import code
+
+    rng = np.random.default_rng(4)
+    values = np.cumsum(rng.normal(size=(6, 5)), axis=0)
+    values[2, 3] = np.nan
+    codes, lo, step = static.pack_column(values)
+    lines = [[rng.normal(size=k + 1), rng.normal(size=2)] for k in range(6)]  # a multi_line per frame
+    lines[4][0][1] = np.nan
+    r_codes, r_lo, r_step, lengths, counts = static.pack_ragged(lines)
+    plain = lambda a: [None if np.isnan(v) else v for v in a.tolist()]  # noqa: E731
+    script = f"""
+const target = {{data: {{}}}};
+const controls = [{{value: 3}}], grids = [[0, 1, 2, 3, 4, 5]];
+const packed = [["t", "y", new Int16Array({json.dumps(codes.tolist())}), 5, {lo!r}, {step!r}]];
+const ragged = [["t", "ys", new Int16Array({json.dumps(r_codes.tolist())}), {r_lo!r}, {r_step!r},
+                 {json.dumps(lengths.tolist())}, {json.dumps(counts.tolist())}]];
+const listed = [], sources = {{t: target}};
+const rows = [];
+const plain = (a) => Array.from(a, v => (Number.isNaN(v) ? null : v));
+for (const k of [3, 2, 0, 5, 4]) {{
+  controls[0].value = k;
+  (function () {{
+{code("frames")}
+  }})();
+  rows.push([plain(target.data.y), target.data.ys.map(plain)]);
+}}
+console.log(JSON.stringify(rows));
+"""
+    rows = _run_node(tmp_path, script)
+    want = static.unpack_column(codes, 5, lo, step)
+    want_lines = static.unpack_ragged(r_codes, r_lo, r_step, lengths, counts)
+    for k, (row, line) in zip([3, 2, 0, 5, 4], rows):
+        assert row == plain(want[k])  # the same arithmetic
+        assert line == [plain(a) for a in want_lines[k]]
 
 
 # -- registration and repeatable rendering ------------------------------------------------

@@ -51,10 +51,10 @@ def matrix_of(operation, n: int) -> np.ndarray:
     return np.asarray(operation(np.eye(n + 1)), dtype=float)
 
 
-def xy_maps(target: str, matrix, weights: str | None = None) -> list:
+def xy_maps(target: str, matrix, weights: str | None = None, from_source: str | None = None) -> list:
     """The maps of a curve's x and y columns: one matrix for both (sent once), rational with
-    ``weights``."""
-    return [LinearMap(target, c, matrix, input=c, weights=weights) for c in ("x", "y")]
+    ``weights``; of the points of ``from_source`` (an earlier map's target) if given."""
+    return [LinearMap(target, c, matrix, input=c, weights=weights, from_source=from_source) for c in ("x", "y")]
 
 
 def control_polygon(p, source, *, color=style.POLYGON, legend_label: str | None = "control polygon",

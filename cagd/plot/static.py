@@ -23,7 +23,7 @@ from .figure import Figure, same_values
 from .fresh import FreshModels
 from .js import code
 
-__all__ = ["html", "changing_columns", "pack_frames"]
+__all__ = ["html", "changing_columns", "pack_frames", "pack_column", "unpack_column", "pack_ragged", "unpack_ragged"]
 
 
 def html(fig: Figure) -> str:
@@ -46,9 +46,10 @@ def html(fig: Figure) -> str:
         drawn = {m.target for m in fig.drag.maps} | {fig.drag.points}
         chosen = [name for name in fig.sources if name not in drawn]
         if frame_widgets and chosen:
-            packed, listed = pack_frames(changing_columns(fig.frames(), chosen))
-            if packed or listed:
+            packed, listed, ragged = pack_frames(changing_columns(fig.frames(), chosen))
+            if packed or listed or ragged:
                 frames = CustomJS(args=dict(controls=frame_widgets, grids=grids, packed=packed, listed=listed,
+                                            ragged=ragged,
                                             sources={name: models.sources[name] for name in chosen}),
                                   code=code("frames"))
                 for w in frame_widgets:
@@ -56,8 +57,8 @@ def html(fig: Figure) -> str:
     elif fig.column_sliders:
         raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
     elif frame_widgets:
-        packed, listed = pack_frames(changing_columns(fig.frames(), list(fig.sources)))
-        callback = CustomJS(args=dict(controls=frame_widgets, grids=grids, packed=packed, listed=listed,
+        packed, listed, ragged = pack_frames(changing_columns(fig.frames(), list(fig.sources)))
+        callback = CustomJS(args=dict(controls=frame_widgets, grids=grids, packed=packed, listed=listed, ragged=ragged,
                                       sources=dict(models.sources)),
                             code=code("frames"))
     for w in frame_widgets:
@@ -84,26 +85,121 @@ def figure_element(fig: Figure, inner: str) -> str:
 
 def changing_columns(frames: list[dict], names: list[str]) -> list[dict]:
     """Frames reduced to the columns that change from frame to frame (the rest stays in the
-    sources), in float32: the page only draws them, so this keeps pages light."""
+    sources); :func:`pack_frames` then makes them light."""
     keep = {(s, c) for s in names for c in frames[0][s]
             if not all(same_values(f[s][c], frames[0][s][c]) for f in frames[1:])}
-    return [{s: {c: _compact(v) for c, v in f[s].items() if (s, c) in keep} for s in names} for f in frames]
+    return [{s: {c: v for c, v in f[s].items() if (s, c) in keep} for s in names} for f in frames]
 
 
-def pack_frames(frames: list[dict]) -> tuple[list, list]:
-    """The frames by column: ``[source, column, stacked, length]`` when every frame holds
-    ``length`` numbers (one float32 array, frame k at ``[k * length, (k + 1) * length)``: one
-    array instead of one per frame keeps pages light), else ``[source, column, per-frame list]``."""
-    packed, listed = [], []
+#: A frame column is sent as 16-bit codes: every value rounded to the nearest of the levels
+#: lo + m * step, m = 0 ... LEVELS, between the column's least and greatest value over all
+#: frames (one code more for NaN, a gap in a line). The error is at most step / 2, 1/131 068 of
+#: the column's range, far below a pixel: the page only draws frames. Each frame is sent as its
+#: difference from the frame before: neighbouring frames are close, their differences small,
+#: and gzip packs small numbers well (half the bytes of float32, a third after gzip).
+LEVELS = 65534
+NAN_CODE = -32768
+
+
+def _levels(values: np.ndarray):
+    """``(levels, lo, step)``: each value's level m - LEVELS // 2 (NaN: NAN_CODE), or None when
+    a value is infinite."""
+    values = np.asarray(values, dtype=float)
+    if np.isinf(values).any():
+        return None
+    finite = values[np.isfinite(values)]
+    lo = float(finite.min()) if finite.size else 0.0
+    hi = float(finite.max()) if finite.size else 0.0
+    step = (hi - lo) / LEVELS if hi > lo else 1.0
+    levels = np.where(np.isnan(values), NAN_CODE,
+                      np.clip(np.round((np.nan_to_num(values, nan=lo) - lo) / step), 0, LEVELS) - LEVELS // 2)
+    return levels.astype(np.int64), lo, step
+
+
+def _values(levels, lo: float, step: float) -> np.ndarray:
+    return np.where(levels == NAN_CODE, np.nan, lo + (levels + LEVELS // 2) * step)
+
+
+def pack_column(values: np.ndarray):
+    """``(codes, lo, step)`` for the frames ``values`` of one column, shape (frames, length), or
+    None when a value is infinite (the column is then sent as it is)."""
+    found = _levels(values)
+    if found is None:
+        return None
+    levels, lo, step = found
+    differences = np.diff(levels, axis=0, prepend=np.zeros((1, levels.shape[1]), dtype=np.int64))
+    codes = ((differences + 32768) % 65536 - 32768).astype(np.int16)  # added up modulo 2**16
+    return codes.ravel(), lo, step
+
+
+def unpack_column(codes, length: int, lo: float, step: float) -> np.ndarray:
+    """The frames of a packed column, shape (frames, length), as js/frames.js computes them."""
+    levels = (np.cumsum(np.asarray(codes, dtype=np.int64).reshape(-1, length), axis=0) + 32768) % 65536 - 32768
+    return _values(levels, lo, step)
+
+
+def pack_ragged(values: list):
+    """``(codes, lo, step, lengths, counts)`` for a column whose frames have different lengths:
+    each frame an array (``counts[k] = -1``) or a list of ``counts[k]`` arrays (the lines of a
+    multi_line, say), their ``lengths`` in order; the codes are the levels of all the values in
+    order (no differences: frames of different lengths do not line up). None when a value is
+    infinite or a frame is neither."""
+    pieces, counts = [], []
+    for v in values:
+        if isinstance(v, np.ndarray) and v.ndim == 1 and v.dtype.kind == "f":
+            pieces.append(v)
+            counts.append(-1)
+        elif isinstance(v, list) and all(isinstance(a, np.ndarray) and a.ndim == 1 and a.dtype.kind == "f"
+                                         for a in v):
+            pieces += v
+            counts.append(len(v))
+        else:
+            return None
+    flat = np.concatenate(pieces) if pieces else np.zeros(0)
+    found = _levels(flat)
+    if found is None or not flat.size:
+        return None
+    levels, lo, step = found
+    return (levels.astype(np.int16), lo, step, np.array([len(a) for a in pieces], dtype=np.int32),
+            np.array(counts, dtype=np.int32))
+
+
+def unpack_ragged(codes, lo: float, step: float, lengths, counts) -> list:
+    """The frames of a ragged column, as js/frames.js computes them."""
+    values = _values(np.asarray(codes, dtype=np.int64), lo, step)
+    ends = np.cumsum(lengths)
+    arrays = [values[e - n:e] for e, n in zip(ends, lengths)]
+    out, i = [], 0
+    for c in counts:
+        out.append(arrays[i] if c < 0 else arrays[i:i + c])
+        i += 1 if c < 0 else c
+    return out
+
+
+def pack_frames(frames: list[dict]) -> tuple[list, list, list]:
+    """The frames by column, as three lists: ``packed`` ``[source, column, codes, length, lo,
+    step]`` when every frame holds ``length`` finite or NaN numbers (:func:`pack_column`; frame k
+    at ``[k * length, (k + 1) * length)`` of the codes: one array for all frames keeps pages
+    light); ``ragged`` ``[source, column, codes, lo, step, lengths, counts]`` when the frames are
+    arrays (or lists of arrays) of different lengths (:func:`pack_ragged`); else ``listed``
+    ``[source, column, per-frame list]`` (text, say)."""
+    packed, listed, ragged = [], [], []
     for name, columns in frames[0].items():
         for col in columns:
             values = [f[name][col] for f in frames]
             if all(isinstance(v, np.ndarray) and v.ndim == 1 and v.dtype.kind == "f" for v in values) \
-                    and len({len(v) for v in values}) == 1:
-                packed.append([name, col, np.concatenate(values).astype(np.float32), len(values[0])])
-            else:
-                listed.append([name, col, values])
-    return packed, listed
+                    and len({len(v) for v in values}) == 1 and len(values[0]):
+                column = pack_column(np.stack(values))
+                if column is not None:
+                    codes, lo, step = column
+                    packed.append([name, col, codes, len(values[0]), lo, step])
+                    continue
+            column = pack_ragged(values)
+            if column is not None:
+                ragged.append([name, col, *column])
+                continue
+            listed.append([name, col, [_compact(v) for v in values]])
+    return packed, listed, ragged
 
 
 def _compact(values):

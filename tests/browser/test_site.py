@@ -17,7 +17,7 @@ import pytest
 import yaml
 
 from cagd.plot import REGISTRY, Slider
-from figure_data import assert_same_sources
+from figure_data import assert_same_sources, frame_tolerances
 
 pytestmark = pytest.mark.browser
 
@@ -115,14 +115,17 @@ def _expected(fig, shown: dict) -> dict:
 
 def _assert_shows(fig, shown: dict, expected: dict, where: str) -> None:
     """The page shows compute's data: what the browser computes from cagd matrices (a drag) to
-    float64 rounding, frames (float32 in the page) to float32 rounding. A drag figure's sources
-    that no map draws (a readout, graphs of the controls only) are frames too."""
+    float64 rounding, frames (16-bit levels in the page, cagd.plot.static.pack_column) to one
+    level of each column's range. A drag figure's sources that no map draws (a readout, graphs
+    of the controls only) are frames too."""
     if fig.drag is None:
-        assert_same_sources(shown, expected, where, rtol=2e-6, atol=2e-6)
+        assert_same_sources(shown, expected, where, rtol=2e-6, atol=2e-6, column_atol=frame_tolerances(fig))
         return
     drawn = {m.target for m in fig.drag.maps} | {fig.drag.points}
     assert_same_sources(shown, {k: v for k, v in expected.items() if k in drawn}, where, rtol=1e-9, atol=1e-12)
-    assert_same_sources(shown, {k: v for k, v in expected.items() if k not in drawn}, where, rtol=2e-6, atol=2e-6)
+    framed = sorted(k for k in expected if k not in drawn)
+    assert_same_sources(shown, {k: expected[k] for k in framed}, where, rtol=2e-6, atol=2e-6,
+                        column_atol=frame_tolerances(fig, framed))
 
 
 def _same_expectation(a: dict, b: dict) -> bool:

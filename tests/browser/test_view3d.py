@@ -22,6 +22,7 @@ import numpy as np
 import pytest
 
 from cagd.plot import static, view3d
+from figure_data import frame_tolerances
 
 pytestmark = pytest.mark.browser
 
@@ -258,7 +259,8 @@ def test_the_page_paints_what_the_python_camera_says(browser, site, figures):
         press(page, f"{fid}/control/c", "ArrowLeft", 3)  # c = 1 -> 0.25
         shown = page.evaluate("p => view3dRead(p)", fid)
         expected = frames_fig.compute(c=0.25)
-        np.testing.assert_allclose(shown["sources"]["surface"]["z"], expected["surface"]["z"], atol=2e-6)
+        np.testing.assert_allclose(shown["sources"]["surface"]["z"], expected["surface"]["z"], rtol=0,
+                                   atol=frame_tolerances(frames_fig)[("surface", "z")])  # frames: 16-bit levels
         assert shown["sources"]["screen/surface"] != before["sources"]["screen/surface"]
         assert_painted(frames_fig, shown)
         press(page, f"{fid}/camera/elevation", "ArrowLeft", 10)  # from below: the orange back side
@@ -290,7 +292,8 @@ def test_pieces_in_their_own_colours_are_painted_as_python_says(browser, tmp_pat
             shown = page.evaluate("p => view3dRead(p)", fid)
             assert shown["camera"]["azimuth"] == fig.view.azimuth.value - 4 * fig.view.azimuth.step
             expected = fig.compute(u1=0.7, u2=0.25)
-            np.testing.assert_allclose(shown["sources"]["net"]["z"], expected["net"]["z"], atol=2e-6)
+            np.testing.assert_allclose(shown["sources"]["net"]["z"], expected["net"]["z"], rtol=0,
+                                       atol=frame_tolerances(fig)[("net", "z")])  # frames: 16-bit levels
             assert_painted(fig, shown)
             colours = {tuple(_channels(c)) for c in shown["sources"]["screen/surface"]["color"]}
             assert len(colours) > 3  # shaded, in several hues

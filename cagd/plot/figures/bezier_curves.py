@@ -111,9 +111,11 @@ def subdivision_figure(t0: float = 0.5):
         return lambda t0: parts.matrix_of(lambda e: curves.subdivide(e, t0)[k], n)
 
     maps = parts.xy_maps("left", piece(0)) + parts.xy_maps("right", piece(1))
-    maps += parts.xy_maps("left curve", lambda t0: basis @ piece(0)(t0))
-    maps += parts.xy_maps("right curve", lambda t0: basis @ piece(1)(t0))
-    # (each _xy_maps call shares one matrix function between x and y, so it is sent once)
+    # each piece's curve from the control points just placed: one Bernstein matrix for both
+    # pieces and every t0, not a matrix per frame (page weight)
+    maps += parts.xy_maps("left curve", basis, from_source="left")
+    maps += parts.xy_maps("right curve", basis, from_source="right")
+    # (each xy_maps call shares one matrix between x and y, so it is sent once)
     fig.draggable(p, "points", {"points": ("x", "y")}, maps=maps, pinned=(), renderer=handles)
     fig.layout = p
     return fig
