@@ -253,7 +253,7 @@ def spline_figure(rho: float = 1.0):
         head = splines.cr_next_points(SPLINE_FIRST, 1.0, rho, r)
         q = np.vstack([head, SPLINE_FREE[r:]])
         knots = [0.0, 1.0, 1.0 + rho]
-        u = np.linspace(0.0, knots[-1], 241)
+        u = np.linspace(0.0, knots[-1], 121)  # two cubic pieces: 60 chords each draw them smoothly
         values = splines.evaluate_spline([SPLINE_FIRST, q], knots, u)
         # x'(u) and x''(u): the chain rule brings the factors 1/Δu of the C^r conditions
         d1 = [curves.evaluate(curves.derivative(s, 1), T) / du for s, du in ((SPLINE_FIRST, 1.0), (q, rho))]
