@@ -46,21 +46,13 @@ def html(fig: Figure) -> str:
         drawn = {m.target for m in fig.drag.maps} | {fig.drag.points}
         chosen = [name for name in fig.sources if name not in drawn]
         if frame_widgets and chosen:
-            packed, listed, ragged = pack_frames(changing_columns(fig.frames(), chosen))
-            if packed or listed or ragged:
-                frames = CustomJS(args=dict(controls=frame_widgets, grids=grids, packed=packed, listed=listed,
-                                            ragged=ragged,
-                                            sources={name: models.sources[name] for name in chosen}),
-                                  code=code("frames"))
-                for w in frame_widgets:
-                    w.js_on_change("value", frames)
+            frames = _frames_callback(fig, models, frame_widgets, grids, chosen)
+            for w in frame_widgets:
+                w.js_on_change("value", frames)
     elif fig.column_sliders:
         raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
     elif frame_widgets:
-        packed, listed, ragged = pack_frames(changing_columns(fig.frames(), list(fig.sources)))
-        callback = CustomJS(args=dict(controls=frame_widgets, grids=grids, packed=packed, listed=listed, ragged=ragged,
-                                      sources=dict(models.sources)),
-                            code=code("frames"))
+        callback = _frames_callback(fig, models, frame_widgets, grids, list(fig.sources))
     for w in frame_widgets:
         w.js_on_change("value", callback)
     parts = [models.layout]
@@ -69,6 +61,15 @@ def html(fig: Figure) -> str:
                             stylesheets=[":host { flex-wrap: wrap; column-gap: 24px; }"]))
     script, div = components(column(*parts, sizing_mode="stretch_width"))
     return figure_element(fig, div + script)
+
+
+def _frames_callback(fig: Figure, models: FreshModels, widgets: list, grids: list, names: list) -> CustomJS:
+    """The callback that selects the frame of the controls' values for the sources ``names``
+    (js/frames.js), with every frame of their changing columns packed (:func:`pack_frames`)."""
+    packed, listed, ragged = pack_frames(changing_columns(fig.frames(), names))
+    return CustomJS(args=dict(controls=widgets, grids=grids, packed=packed, listed=listed, ragged=ragged,
+                              sources={name: models.sources[name] for name in names}),
+                    code=code("frames"))
 
 
 def figure_element(fig: Figure, inner: str) -> str:
