@@ -90,13 +90,16 @@
     done.add(tool);
     const title = (plot.title && plot.title.text) || "the plot";
     const n = renderer.data_source.get_length() || 0;
+    // a plot with two kinds of draggable points (end points and tangent handles) gets a panel
+    // for each, named after its source ("figure id/tangent handles")
+    const what = tool.renderers.length > 1 ? (renderer.data_source.name || "").split("/").pop() : "";
     const panel = document.createElement("div");
     panel.className = "cagd-keys";
     panel.dataset.source = renderer.data_source.name || "";
     panel.setAttribute("role", "group");
-    panel.setAttribute("aria-label", `move the points of ${title} from the keyboard`);
+    panel.setAttribute("aria-label", `move the ${what || "points"} of ${title} from the keyboard`);
     const label = document.createElement("label");
-    label.textContent = "Keyboard: point ";
+    label.textContent = what ? `Keyboard, ${what}: point ` : "Keyboard: point ";
     const select = document.createElement("select");
     for (let i = 0; i < n; i++) select.add(new Option(String(i), String(i)));  // b_0, b_1, ...: numbered from 0
     label.appendChild(select);
