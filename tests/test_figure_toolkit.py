@@ -346,8 +346,8 @@ def test_live_drag_uses_the_matrices_of_the_current_control_values():
     got = callback.args["matrix_sets"]
     assert len(got) == len(expected)
     for got_set, expected_set in zip(got, expected):
-        assert len(got_set) == len(expected_set) == 1  # one frame: the current t
-        np.testing.assert_array_equal(got_set[0][0], expected_set[0][0])
+        assert len(got_set[2]) == len(expected_set[2]) == 2  # one frame (rows, cols): the current t
+        np.testing.assert_array_equal(got_set[0], expected_set[0])
     # and the matrix is de Casteljau's at that t: level 3 is P(t) = B(t) b
     from cagd import curves
     level3 = [m for m in fig.drag.maps if m.target == "level 3"][0]
@@ -557,6 +557,72 @@ def test_map_of_products_needs_a_pair_of_columns_and_a_known_kind():
         LinearMap("t", "x", np.eye(3), input=("x", "y"))
 
 
+def _drag_figures():
+    return [f for f in FIGURE_IDS if REGISTRY[f]().drag is not None]
+
+
+@pytest.mark.parametrize("fid", _drag_figures())
+def test_matrix_sets_hold_every_frames_matrix_and_offset(fid):
+    """The page's matrix sets (one array of every frame's matrices per set, Figure.matrix_sets)
+    give back each map's matrix and offset of every frame (Figure.set_frame, as js/drag.js cuts
+    them); a complex matrix as its real parts, then its imaginary parts."""
+    from cagd.plot.figure import _flat
+
+    fig = REGISTRY[fid]()
+    sets, which = fig.matrix_sets()
+    values = fig.frame_values()
+    for m, k in zip(fig.drag.maps, which):
+        matrices = fig.map_matrices(m)
+        for frame, matrix in enumerate(matrices):
+            flat, rows, cols, offset = Figure.set_frame(sets[k], frame)
+            assert (rows, cols) == matrix.shape, (fid, m.target, frame)
+            np.testing.assert_array_equal(flat, _flat(matrix))
+            v = values[frame] if len(matrices) > 1 else {}
+            np.testing.assert_array_equal(offset, _flat(fig.map_offset(m, matrix, v)))
+
+
+def test_drag_js_selects_the_frame_of_the_controls_from_a_matrix_set(tmp_path):
+    """js/drag.js reads frame k of a set of many frames (of different shapes here: the degree
+    elevation of S2.7, r = 0 ... 20) where Figure.set_frame does."""
+    import json
+
+    from cagd.plot.js import code
+
+    fig = REGISTRY["S2.7-elevation"]()
+    (control,) = fig.frame_controls
+    sets, which = fig.matrix_sets()
+    points = {c: list(map(float, v)) for c, v in fig.sources[fig.drag.points].data.items()
+              if np.asarray(v).dtype.kind == "f"}
+    maps = [m for m in fig.drag.maps if m.target == "elevated"]
+    results = []
+    for k, value in list(enumerate(control.widget_grid))[::4]:
+        # the arrays as BokehJS gives them: its Float64Array subclass, whose constructor takes
+        # (values, shape), so that subarray() would return the whole array (a view is needed)
+        sets_js = "[" + ",".join(
+            f"[new NDArray({json.dumps(s[0].tolist())}), new NDArray({json.dumps(s[1].tolist())}), "
+            f"{json.dumps(s[2].tolist())}, {s[3]}]" for s in sets) + "]"
+        maps_js = json.dumps([["elevated", m.column, which[fig.drag.maps.index(m)], m.input] for m in maps])
+        script = f"""
+const points = {{data: {json.dumps(points)}, change: {{emit() {{}}}}}};
+const pinned = {{}}, controls = [{{value: {json.dumps(value)}}}], grids = [{json.dumps(list(control.widget_grid))}];
+const elevated = {{data: {{}}}};
+class NDArray extends Float64Array {{ constructor(init, shape) {{ super(init); this.shape = shape ?? [this.length]; }} }}
+const maps = {maps_js}.map(([t, c, set, input]) => [elevated, c, set, input, null, null, null, null]);
+const matrix_sets = {sets_js};
+(function () {{  // the body of a CustomJS: a function
+{code("drag")}
+}})();
+console.log(JSON.stringify([Array.from(elevated.data.x), Array.from(elevated.data.y)]));
+"""
+        got = _run_node(tmp_path, script)
+        for m, column in zip(maps, got):
+            flat, rows, cols, offset = Figure.set_frame(sets[which[fig.drag.maps.index(m)]], k)
+            expected = m.apply(flat.reshape(rows, cols), offset, points)
+            np.testing.assert_allclose(column, expected, rtol=1e-13, atol=1e-13)
+            results.append(rows)
+    assert len(set(results)) > 1  # the frames differ in shape: the cut follows each frame's size
+
+
 def test_drag_js_computes_the_products_as_the_python_reference(tmp_path):
     """js/drag.js, run by node on a stub of the Bokeh objects, gives M v + offset with v the
     products of LinearMap.vector."""
@@ -580,7 +646,7 @@ const controls = [], grids = [];
 const targets = {{}};
 const kinds = ["real", "imag", "real_conj", "abs"];
 const maps = kinds.map(k => {{ targets[k] = {{data: {{}}}}; return [targets[k], "v", 0, ["x", "y"], null, k]; }});
-const matrix_sets = [[[{json.dumps(matrix.ravel().tolist())}, 5, 6, {json.dumps(offset.tolist())}]]];
+const matrix_sets = [[{json.dumps(matrix.ravel().tolist())}, {json.dumps(offset.tolist())}, [5, 6], 1]];
 (function () {{  // the body of a CustomJS: a function
 {code("drag")}
 }})();
@@ -632,8 +698,8 @@ const maps = [[placed, "x", 0, ["x", "y"], null, null, "real", null],
               [drawn, "x", 1, "x", null, null, null, placed],
               [drawn, "y", 1, "y", null, null, null, placed],
               [held, "x", 1, "x", null, null, null, placed]];
-const matrix_sets = [[[{json.dumps(_flat(complex_matrix).tolist())}, 4, 2, {json.dumps(_flat(offset).tolist())}]],
-                     [[{json.dumps(basis.ravel().tolist())}, 3, 4, [0, 0, 0]]]];
+const matrix_sets = [[{json.dumps(_flat(complex_matrix).tolist())}, {json.dumps(_flat(offset).tolist())}, [4, 2], 2],
+                     [{json.dumps(basis.ravel().tolist())}, [0, 0, 0], [3, 4], 1]];
 (function () {{  // the body of a CustomJS: a function
 {code("drag")}
 }})();
