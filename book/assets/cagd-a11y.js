@@ -130,5 +130,9 @@
   }
   if (document.readyState === "loading") document.addEventListener("DOMContentLoaded", again);
   else again();
-  document.addEventListener("focusin", nameHandles);  // a widget redrawn later is named on focus
+  // a widget redrawn later is named on focus; not when a keyboard panel's button takes focus
+  // (a panel is no slider, and looking over every slider there slowed each move by ~8 ms)
+  document.addEventListener("focusin", (event) => {
+    if (!(event.target.closest && event.target.closest(".cagd-keys"))) nameHandles();
+  });
 })();
