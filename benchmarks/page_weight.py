@@ -68,8 +68,16 @@ def _requests(browser, base: str, site: Path, page_path: str) -> dict:
     page.on("response", on_response)
     page.goto(f"{base}/{page_path}", wait_until="networkidle")
     # MathJax fetches its components and fonts while it typesets, which on a page with many
-    # figures starts late: wait until it is done, then until the network is quiet again
+    # figures starts late (its loader is deferred): wait until it is done
+    page.wait_for_function("() => !document.querySelector('script[src*=\"mathjax\"]') "
+                           "|| (window.MathJax && MathJax.startup && MathJax.startup.promise)", timeout=60000)
     page.evaluate("async () => { if (window.MathJax && MathJax.startup) await MathJax.startup.promise; }")
+    # the page draws what is off the screen only when it scrolls into view (book/assets/cagd.css),
+    # and fonts are fetched when text needs them: read to the end, as a reader does
+    height = page.evaluate("() => document.documentElement.scrollHeight")
+    for y in range(0, height + 900, 600):
+        page.evaluate("y => window.scrollTo(0, y)", y)
+        page.wait_for_timeout(30)
     page.wait_for_load_state("networkidle")
     page.wait_for_timeout(1000)
     context.close()
