@@ -66,6 +66,7 @@ __all__ = [
     "HermiteQuintic",
     "hermite_quintics",
     "good_hermite_quintic",
+    "good_of",
 ]
 
 
@@ -577,12 +578,13 @@ def bending_energy(w) -> float:
     w, scale = _scaled(preimage_pairs(w))  # E of w is E of w / s divided by s²
     if _sigma_zeros(w):
         raise ValueError("w vanishes on [0, 1]: the curvature is unbounded and the energy infinite")
+    # 48 Gauss nodes on each of 16 pieces of [0, 1], evaluated at once (one call, not 16)
     pieces = np.linspace(0, 1, 17)
-    total = 0.0
-    for a, b in zip(pieces[:-1], pieces[1:]):
-        t = (a + b) / 2 + (b - a) / 2 * _GAUSS_NODES
-        u, v, du, dv = _w_values(w, t)
-        total += (b - a) / 2 * float(np.sum(_GAUSS_WEIGHTS * 4 * (u * dv - v * du) ** 2 / (u * u + v * v) ** 3))
+    half = (pieces[1:] - pieces[:-1])[:, None] / 2
+    t = (pieces[1:] + pieces[:-1])[:, None] / 2 + half * _GAUSS_NODES
+    u, v, du, dv = _w_values(w, t.ravel())
+    integrand = (4 * (u * dv - v * du) ** 2 / (u * u + v * v) ** 3).reshape(t.shape)
+    total = float(np.sum(half * _GAUSS_WEIGHTS * integrand))
     return _in_range("w", lambda: np.float64(total / scale / scale)).item()
 
 
@@ -659,4 +661,13 @@ def hermite_quintics(p0, p1, d0, d1) -> list[HermiteQuintic]:
 def good_hermite_quintic(p0, p1, d0, d1) -> HermiteQuintic:
     """The "good" interpolant: the least absolute rotation index, then the least bending energy
     (Farouki & Neff 1995: the other three typically have loops or extra turns)."""
-    return min(hermite_quintics(p0, p1, d0, d1), key=lambda c: (round(c.rotation_index, 9), c.bending_energy))
+    return good_of(hermite_quintics(p0, p1, d0, d1))
+
+
+def good_of(quintics: list[HermiteQuintic]) -> HermiteQuintic:
+    """The good one of the interpolants :func:`hermite_quintics` found (as :func:`good_hermite_quintic`)."""
+    if not isinstance(quintics, (list, tuple)) or not all(isinstance(c, HermiteQuintic) for c in quintics):
+        raise TypeError(f"quintics must be a list of HermiteQuintic (from hermite_quintics), got {quintics!r:.80}")
+    if not quintics:
+        raise ValueError("quintics must hold at least one HermiteQuintic")
+    return min(quintics, key=lambda c: (round(c.rotation_index, 9), c.bending_energy))

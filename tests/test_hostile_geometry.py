@@ -167,6 +167,7 @@ CALLS = {
         "good_hermite_quintic": lambda p0=(0.0, 0.0), p1=(1.0, 0.0), d0=(1.0, 1.0), d1=(1.0, -1.0): (
             ph.good_hermite_quintic(p0, p1, d0, d1)
         ),
+        "good_of": lambda quintics=ph.hermite_quintics(0, 1, 1 + 1j, 1 - 1j): ph.good_of(quintics),
     },
     coons: {
         "hermite_coefficients": lambda order=2: coons.hermite_coefficients(order),
@@ -215,7 +216,7 @@ NOT_FUNCTIONS = {
 #: the kind of each argument, by its name (every public function names its arguments alike) ...
 KIND = {
     "w": "points", "p0": "point", "p1": "point", "d0": "point", "d1": "point", "d": "real", "s": "parameters",
-    "nodes": "count", "name": "name",
+    "nodes": "count", "name": "name", "quintics": "hermite quintics",
     "points": "points", "p": "points", "q": "points", "a": "points",
     "t": "parameters", "u": "parameters", "lams": "parameters", "mus": "parameters",
     "t0": "real", "b": "real", "eta": "real", "lam": "real", "mu": "real",
@@ -291,6 +292,8 @@ BAD_VALUES = {
     "name": [],  # the name errors are given under (any string)
 }
 BAD_VALUES.update({
+    "hermite quintics": [([], ValueError), (None, TypeError), ("abc", TypeError), ([1, 2], TypeError),
+                         (np.zeros((3, 2)), TypeError)],
     "net": [
         (np.zeros(4), ValueError), ([[NAN, 0.0], [0.0, 0.0]], ValueError), (np.zeros((0, 2)), ValueError),
         (np.zeros((2, 2, 2, 2)), ValueError), ("abc", TypeError), (None, TypeError),

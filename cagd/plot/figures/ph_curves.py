@@ -318,7 +318,7 @@ def _hermite_in_chord_frame(theta0, theta1):
     """cagd's four quintics, the good one and the cubic for the chord 0 -> 1 (one frame)."""
     p0, p1, d0, d1 = _in_chord_frame(theta0, theta1)
     found = ph.hermite_quintics(p0, p1, d0, d1)
-    good = ph.good_hermite_quintic(p0, p1, d0, d1)
+    good = ph.good_of(found)
     cubic = bernstein.cubic_hermite(np.array([0.0, 0.0]), np.array([1.0, 0.0]),
                                     np.array([d0.real, d0.imag]), np.array([d1.real, d1.imag]))
     return found, good, cubic
@@ -341,7 +341,7 @@ def hermite_figure(theta0: float = 45.0, theta1: float = -45.0):
         d0 = TANGENT_LENGTH * (p1 - p0) * np.exp(1j * np.radians(theta0))
         d1 = TANGENT_LENGTH * (p1 - p0) * np.exp(1j * np.radians(theta1))
         found = ph.hermite_quintics(p0, p1, d0, d1)
-        good = ph.good_hermite_quintic(p0, p1, d0, d1)
+        good = ph.good_of(found)
         cubic = bernstein.cubic_hermite(ends[0], ends[1], np.array([d0.real, d0.imag]),
                                         np.array([d1.real, d1.imag]))
         out = {"points": parts.xy(ends)}
