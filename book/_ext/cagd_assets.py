@@ -11,6 +11,9 @@
 * The theme's ``fontawesome.js`` (1.5 MB, every Font Awesome icon as SVG, there "so that users
   can add custom icons") is replaced by a stub: the theme's CSS already draws the dozen icons
   it uses from the Font Awesome web font (a 0.16 MB file, loaded once).
+* Search: pydata-sphinx-theme loads ``searchtools.js``, ``language_data.js`` and the 0.12 MB
+  ``searchindex.js`` on every page for "search as you type", which the book leaves off; only
+  ``search.html`` (which loads them itself) keeps them.
 * Accessibility: a figure page also loads ``cagd-a11y.js`` (names the sliders for screen
   readers), and the bibliography's entries get the ARIA role their list needs.
 """
@@ -18,6 +21,7 @@
 from __future__ import annotations
 
 import os
+import re
 import shutil
 from pathlib import Path
 
@@ -52,6 +56,8 @@ def _copy_assets(app, exception):
     if not target.exists():
         shutil.copytree(_mathjax_dir(), target)
     _stub_fontawesome(static / "scripts")
+    if not _search_as_you_type(app):
+        _drop_search_scripts(Path(app.outdir))
 
 
 FONTAWESOME_STUB = "/* cagd_assets: the theme's icons come from its CSS and the Font Awesome web font */\n"
@@ -62,6 +68,31 @@ def _stub_fontawesome(scripts: Path):
     if script.exists():
         script.write_text(FONTAWESOME_STUB, encoding="utf-8")
         (scripts / "fontawesome.js.map").unlink(missing_ok=True)
+
+
+# -- search --------------------------------------------------------------------------------
+
+# The three tags of the theme's layout.html (block extrahead), on every page but search.html.
+SEARCH_SCRIPTS = re.compile(r'\s*<script src="[^"]*(?:_static/searchtools|_static/language_data|searchindex)\.js">'
+                            r'</script>')
+
+
+def _search_as_you_type(app) -> bool:
+    value = app.builder.globalcontext.get("theme_search_as_you_type", False)
+    return str(value).strip().lower() in ("true", "1", "yes")
+
+
+def _drop_search_scripts(outdir: Path):
+    """The theme's JS only uses them when search_as_you_type is on (off here); search.html has
+    its own tags. Without them, sphinx_highlight.js (which waits for ``Search`` to be undefined)
+    marks the searched words on the page a search result leads to, as Sphinx intends."""
+    for page in outdir.rglob("*.html"):
+        if page == outdir / "search.html" or (outdir / "_static") in page.parents:
+            continue
+        text = page.read_text(encoding="utf-8")
+        trimmed = SEARCH_SCRIPTS.sub("", text)
+        if trimmed != text:
+            page.write_text(trimmed, encoding="utf-8")
 
 
 def _add_bokeh_to_figure_pages(app, pagename, templatename, context, doctree):

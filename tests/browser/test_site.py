@@ -212,6 +212,59 @@ def test_theme_icons_are_drawn_by_the_web_font_without_the_big_script(browser, s
         context.close()
 
 
+SEARCH_FILES = ("searchindex.js", "searchtools.js", "language_data.js")
+
+
+def test_only_the_search_page_loads_the_search_index(browser, server, site):
+    """The theme loads Sphinx's search scripts and the search index on every page for a
+    "search as you type" the book leaves off; book/_ext/cagd_assets.py keeps them on search.html."""
+    tags = re.compile(r'<script src="[^"]*(?:searchindex|searchtools|language_data)\.js"')
+    pages = [p for p in site.rglob("*.html") if site / "_static" not in p.parents]
+    with_tags = [str(p.relative_to(site)) for p in pages if tags.search(p.read_text(encoding="utf-8"))]
+    assert with_tags == ["search.html"]
+    for page_path in (TOC_PAGES[2], "search.html"):
+        context, page, problems, _ = _open(browser, f"{server}/{page_path}")
+        try:
+            requested = page.evaluate("() => performance.getEntriesByType('resource').map(e => e.name)")
+            loaded = {name for name in SEARCH_FILES if any(url.split("?")[0].endswith("/" + name) for url in requested)}
+            assert loaded == (set(SEARCH_FILES) if page_path == "search.html" else set()), page_path
+            assert not problems, "\n".join(problems)
+        finally:
+            context.close()
+
+
+def test_search_finds_pages_from_the_search_box_and_marks_the_words(browser, server):
+    """Type a word in a chapter's search box (Ctrl+K): search.html lists results; a result
+    opens its page with the word marked (sphinx_highlight.js) and no console error."""
+    context, page, problems, _ = _open(browser, f"{server}/{TOC_PAGES[1]}")
+    try:
+        page.keyboard.press("Control+k")
+        box = page.locator("#pst-search-dialog input[name=q]")
+        box.wait_for(state="visible")
+        box.fill("bernstein")
+        box.press("Enter")
+        page.wait_for_url("**/search.html?q=bernstein*")
+        results = page.locator("#search-results ul.search li")
+        results.first.wait_for(timeout=15000)
+        assert results.count() >= 5
+        titles = page.eval_on_selector_all("#search-results ul.search li a", "els => els.map(e => e.textContent)")
+        assert any("Bernstein" in t for t in titles), titles
+        results.first.locator("a").first.click()
+        page.wait_for_load_state("load")
+        assert "search.html" not in page.url
+        page.wait_for_selector("span.highlighted", timeout=5000)
+        page.wait_for_timeout(500)
+        assert not problems, "\n".join(problems)
+    finally:
+        context.close()
+    context, page, problems, _ = _open(browser, f"{server}/search.html?q=polygon")
+    try:
+        page.locator("#search-results ul.search li").first.wait_for(timeout=15000)
+        assert not problems, "\n".join(problems)
+    finally:
+        context.close()
+
+
 def _figure_pages(site) -> list[tuple[str, list[str]]]:
     out = []
     for p in TOC_PAGES:
