@@ -14,6 +14,8 @@
 * Search: pydata-sphinx-theme loads ``searchtools.js``, ``language_data.js`` and the 0.12 MB
   ``searchindex.js`` on every page for "search as you type", which the book leaves off; only
   ``search.html`` (which loads them itself) keeps them.
+* A page without a sphinx-design component (none has one today) does not load its stylesheet
+  (55 kB) and tab script.
 * Accessibility: a figure page also loads ``cagd-a11y.js`` (names the sliders for screen
   readers), and the bibliography's entries get the ARIA role their list needs.
 """
@@ -95,6 +97,20 @@ def _drop_search_scripts(outdir: Path):
             page.write_text(trimmed, encoding="utf-8")
 
 
+def _drop_unused_design(app, pagename, templatename, context, doctree):
+    """sphinx-design's stylesheet (55 kB) and tab script serve only its components (sd-* classes)."""
+    if re.search(r'class="(?:[^"]*\s)?sd-', context.get("body", "")):
+        return
+
+    def is_design(asset):
+        name = str(getattr(asset, "filename", asset))
+        return name.endswith(("sphinx-design.min.css", "design-tabs.js"))
+
+    for key in ("script_files", "css_files"):
+        if key in context:
+            context[key] = [a for a in context[key] if not is_design(a)]
+
+
 def _add_bokeh_to_figure_pages(app, pagename, templatename, context, doctree):
     if "cagd-figure" in context.get("body", ""):
         for _, target in _bokeh_files():
@@ -146,5 +162,6 @@ def setup(app):
     app.connect("html-page-context", _add_bokeh_to_figure_pages)
     app.connect("html-page-context", _citation_roles)
     app.connect("html-page-context", _drop_thebe, priority=900)  # after sphinx-thebe's own handler
+    app.connect("html-page-context", _drop_unused_design, priority=900)
     app.connect("build-finished", _copy_assets)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
