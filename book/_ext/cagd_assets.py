@@ -10,7 +10,12 @@
   checks that no page shows an undefined macro or a TeX error.
 * The theme's ``fontawesome.js`` (1.5 MB, every Font Awesome icon as SVG, there "so that users
   can add custom icons") is replaced by a stub: the theme's CSS already draws the dozen icons
-  it uses from the Font Awesome web font (a 0.16 MB file, loaded once).
+  it uses from the Font Awesome web font.
+* That font carries every icon too (``fa-solid-900.woff2``, 0.16 MB, loaded by every page), and
+  the theme's stylesheet a ``.fa-NAME:before`` rule for each. After the build, the icons the site
+  uses are read from the built site itself (``fa-*`` classes of the HTML pages and scripts, icon
+  codepoints that other CSS rules show, such as admonition titles); the fonts are cut down to
+  those glyphs with fontTools (4 kB) and the other icons' rules are dropped from the stylesheet.
 * Search: pydata-sphinx-theme loads ``searchtools.js``, ``language_data.js`` and the 0.12 MB
   ``searchindex.js`` on every page for "search as you type", which the book leaves off; only
   ``search.html`` (which loads them itself) keeps them.
@@ -60,6 +65,7 @@ def _copy_assets(app, exception):
     _stub_fontawesome(static / "scripts")
     if not _search_as_you_type(app):
         _drop_search_scripts(Path(app.outdir))
+    _trim_fontawesome(app, static)
 
 
 FONTAWESOME_STUB = "/* cagd_assets: the theme's icons come from its CSS and the Font Awesome web font */\n"
@@ -95,6 +101,119 @@ def _drop_search_scripts(outdir: Path):
         trimmed = SEARCH_SCRIPTS.sub("", text)
         if trimmed != text:
             page.write_text(trimmed, encoding="utf-8")
+
+
+# -- Font Awesome ----------------------------------------------------------------------------
+
+# ".fa-sun:before{content:"\f185"}" (with aliases: ".fa-search:before,.fa-magnifying-glass:before{...}")
+ICON_RULE = re.compile(r'(?<=[{}/])\s*((?:\.fa-[a-z0-9-]+::?(?:before|after)\s*,\s*)*\.fa-[a-z0-9-]+::?(?:before|after))'
+                       r'\s*\{\s*content\s*:\s*("(?:[^"\\]|\\.)*"|\'(?:[^\'\\]|\\.)*\')\s*;?\s*\}')
+ICON_CLASS = re.compile(r"(?<![\w-])fa-[a-z0-9]+(?:-[a-z0-9]+)*")
+CSS_STRING = re.compile(r'"(?:[^"\\]|\\.)*"|\'(?:[^\'\\]|\\.)*\'')
+CSS_COMMENT = re.compile(r"/\*.*?\*/", re.S)
+FONT_FACE = re.compile(r"@font-face\s*\{([^}]*)\}")
+
+
+def _css_text(string: str) -> str:
+    """The characters of a quoted CSS string: "\\f185" and "\\30 " are escapes."""
+    body = string[1:-1]
+    return re.sub(r"\\([0-9a-fA-F]{1,6})\s?|\\(.)",
+                  lambda m: chr(int(m.group(1), 16)) if m.group(1) else m.group(2), body)
+
+
+def _theme_source(app, built: Path, static: Path) -> Path:
+    """The theme's own copy of a file in _static (a previous build may have trimmed the built one)."""
+    relative = built.relative_to(static)
+    for theme_dir in app.builder.theme.get_theme_dirs():
+        source = Path(theme_dir) / "static" / relative
+        if source.is_file():
+            return source
+    return built
+
+
+def _used_icon_classes(outdir: Path, static: Path) -> set[str]:
+    """``fa-*`` tokens of every built page and script (names, style and size classes alike)."""
+    used = set()
+    for path in [*outdir.rglob("*.html"), *static.rglob("*.js")]:
+        used |= set(ICON_CLASS.findall(path.read_text(encoding="utf-8", errors="ignore")))
+    return used
+
+
+def _icon_codepoints(css: str, used: set[str]) -> set[int]:
+    """Codepoints the stylesheet can show with the site's icons: the used classes' rules, and
+    the strings every other rule's ``content`` names, directly or through custom properties
+    (``var(--pst-icon-admonition-note)`` of the admonition titles, the breadcrumb divider, the
+    book theme's ``content:"\\f107"``), and any icon (private-use) character of a custom property.
+    Characters of no icon (a bracket, a dash) are not in the fonts and fall away there."""
+    css = CSS_COMMENT.sub("", css)
+    points = set()
+    for selectors, content in ICON_RULE.findall(css):
+        if {s.split(":")[0].strip()[1:] for s in selectors.split(",")} & used:
+            points |= {ord(c) for c in _css_text(content)}
+    rest = ICON_RULE.sub("", css)
+    properties = {}
+    for name, value in re.findall(r"(--[\w-]+)\s*:\s*([^;{}]*)", rest):
+        properties.setdefault(name, []).append(value)
+    values = re.findall(r"(?<![\w-])content\s*:\s*([^;{}]*)", rest)
+    # an icon property no rule shows here (--pst-icon-check-circle) may be shown by an inline style
+    points |= {ord(c) for v in properties.values() for s in CSS_STRING.findall(" ".join(v)) for c in _css_text(s)
+               if 0xE000 <= ord(c) <= 0xF8FF}
+    seen = set()
+    while values:
+        value = values.pop()
+        points |= {ord(c) for string in CSS_STRING.findall(value) for c in _css_text(string)}
+        for name in set(re.findall(r"var\(\s*(--[\w-]+)", value)) - seen:
+            seen.add(name)
+            values += properties.get(name, [])
+    return points
+
+
+def _drop_unused_icon_rules(css: str, used: set[str]) -> str:
+    def keep(m):
+        names = {s.split(":")[0].strip()[1:] for s in m.group(1).split(",")}
+        return m.group(0) if names & used else ""
+    return ICON_RULE.sub(keep, css)
+
+
+def _subset_font(source: Path, target: Path, points: set[int]) -> int:
+    from fontTools import subset
+    from fontTools.ttLib import TTFont
+
+    font = TTFont(source)
+    keep = points & set(font.getBestCmap())
+    options = subset.Options()
+    options.flavor = "woff2" if target.suffix == ".woff2" else None
+    options.name_IDs = ["*"]  # the font's names and licence stay
+    options.notdef_outline = True
+    subsetter = subset.Subsetter(options)
+    subsetter.populate(unicodes=keep)
+    subsetter.subset(font)
+    font.flavor = options.flavor
+    font.save(target)
+    return len(keep)
+
+
+def _trim_fontawesome(app, static: Path):
+    """Subset the Font Awesome fonts to the icons the built site uses and drop the stylesheets'
+    rules of the others. Everything is read from the theme's own files, so a rebuild that adds
+    an icon gets its glyph back."""
+    from sphinx.util import logging
+
+    outdir = Path(app.outdir)
+    used = _used_icon_classes(outdir, static)
+    sheets = {css: _theme_source(app, css, static).read_text(encoding="utf-8") for css in static.rglob("*.css")}
+    points = _icon_codepoints("\n}\n".join(sheets.values()), used)  # a property may be used in another sheet
+    fonts = set()
+    for css, text in sheets.items():
+        for face in FONT_FACE.findall(text):
+            if "Font Awesome" in face:
+                fonts |= {(css.parent / url).resolve() for url in re.findall(r"url\(\s*['\"]?([^'\")?#]+)", face)}
+        trimmed = _drop_unused_icon_rules(text, used)
+        if css.read_text(encoding="utf-8") != trimmed:
+            css.write_text(trimmed, encoding="utf-8")
+    for font in sorted(f for f in fonts if f.is_file()):
+        kept = _subset_font(_theme_source(app, font, static.resolve()), font, points)
+        logging.getLogger(__name__).info(f"cagd_assets: {font.name} cut to {kept} icons ({font.stat().st_size} bytes)")
 
 
 def _drop_unused_design(app, pagename, templatename, context, doctree):

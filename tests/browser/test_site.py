@@ -265,6 +265,72 @@ def test_search_finds_pages_from_the_search_box_and_marks_the_words(browser, ser
         context.close()
 
 
+def _css_strings(text: str) -> list[str]:
+    r"""The characters of each quoted string in a stylesheet ("\f185" is one)."""
+    out = []
+    for s in re.findall(r'"(?:[^"\\]|\\.)*"|\'(?:[^\'\\]|\\.)*\'', text):
+        out.append(re.sub(r"\\([0-9a-fA-F]{1,6})\s?|\\(.)",
+                          lambda m: chr(int(m.group(1), 16)) if m.group(1) else m.group(2), s[1:-1]))
+    return out
+
+
+def _icon_rules(css: str) -> dict[str, str]:
+    """{class: content} of the stylesheet's Font Awesome icon rules, .fa-NAME:before{content:"..."}."""
+    rules = {}
+    for selectors, content in re.findall(r'((?:\.fa-[a-z0-9-]+::?before,?)+)\{content:("(?:[^"\\]|\\.)*")\}', css):
+        for name in re.findall(r"\.(fa-[a-z0-9-]+)", selectors):
+            rules[name] = _css_strings(content)[0]
+    return rules
+
+
+def test_every_icon_the_site_uses_is_in_the_subset_font(site):
+    """cagd_assets cuts the Font Awesome fonts down to the icons the built site uses and drops
+    the other icons' CSS rules. Found here on their own: the fa-* classes of every built page
+    and script, looked up in the theme's original stylesheet, must keep their rule in the built
+    one and their glyph in the font the class draws with (solid, regular or brands); every other
+    icon codepoint left in the built stylesheets (admonition titles, breadcrumbs, the book
+    theme's arrow) must be in one of the fonts."""
+    from fontTools.ttLib import TTFont
+    import pydata_sphinx_theme
+
+    static = site / "_static"
+    fonts = {style: set(TTFont(static / "vendor" / "fontawesome" / "webfonts" / f"fa-{style}.woff2").getBestCmap())
+             for style in ("solid-900", "regular-400", "brands-400")}
+    original = (Path(pydata_sphinx_theme.__file__).parent / "theme" / "pydata_sphinx_theme" / "static"
+                / "styles" / "pydata-sphinx-theme.css").read_text(encoding="utf-8")
+    built = (static / "styles" / "pydata-sphinx-theme.css").read_text(encoding="utf-8")
+    assert len(built) < len(original) - 50_000  # the unused icons' rules are gone
+    icons, built_icons = _icon_rules(original), _icon_rules(built)
+    assert len(icons) > 1500 and "fa-sun" in icons
+    # each place that names icon classes: a class attribute of a page, a string of a script
+    groups = [m for p in site.rglob("*.html") if static not in p.parents
+              for m in re.findall(r'class="([^"]*\bfa-[^"]*)"', p.read_text(encoding="utf-8"))]
+    groups += [m for p in static.rglob("*.js")
+               for m in re.findall(r'"([^"\n]*\bfa-[a-z][^"\n]*)"', p.read_text(encoding="utf-8", errors="ignore"))]
+    used, missing = set(), []
+    for group in groups:
+        classes = set(group.split())
+        style = ("brands-400" if classes & {"fa-brands", "fab"} else
+                 "regular-400" if classes & {"fa-regular", "far"} else "solid-900")
+        for name in classes & set(icons):
+            used.add(name)
+            if built_icons.get(name) != icons[name]:
+                missing.append(f"{name}: no rule in the built stylesheet")
+            elif not {ord(c) for c in icons[name]} <= fonts[style]:
+                missing.append(f"{name}: {icons[name]!r} not in fa-{style}")
+    assert {"fa-sun", "fa-moon", "fa-circle-half-stroke", "fa-magnifying-glass", "fa-bars", "fa-list"} <= used
+    # every private-use codepoint left in the built stylesheets (icon rules and the others)
+    everywhere = set().union(*fonts.values())
+    for css in static.rglob("*.css"):
+        for string in _css_strings(css.read_text(encoding="utf-8")):
+            missing += [f"{css.name}: U+{ord(c):04X}" for c in string
+                        if 0xE000 <= ord(c) <= 0xF8FF and ord(c) not in everywhere]
+    assert fonts["solid-900"] >= {0xF05A, 0xF0F3, 0xF071, 0xF107}  # info, bell, warning, angle-down
+    assert not missing, "\n".join(missing)
+    # the fonts really were cut (0.16 MB for the solid one before)
+    assert (static / "vendor" / "fontawesome" / "webfonts" / "fa-solid-900.woff2").stat().st_size < 20_000
+
+
 def _figure_pages(site) -> list[tuple[str, list[str]]]:
     out = []
     for p in TOC_PAGES:
