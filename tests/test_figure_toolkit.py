@@ -364,8 +364,14 @@ def bezier_points(fig):
 def test_the_browser_code_lives_in_js_files():
     from cagd.plot import js
 
+    from pathlib import Path
+
     for name in ("frames", "drag", "handles", "column_slider", "readout", "stop_label"):
-        assert "// args:" in js.code(name)  # each file says what the callback receives
+        text = (Path(js.__file__).parent / f"{name}.js").read_text(encoding="utf-8")
+        assert "// args:" in text  # each file says what the callback receives
+        # the page gets the code without the comment lines, and nothing else is dropped
+        kept = [line for line in text.splitlines() if not line.lstrip().startswith("//")]
+        assert js.code(name).endswith("\n".join(kept)) and "// args:" not in js.code(name)
     assert "function frame_index" in js.code("drag") and "function frame_index" in js.code("frames")
 
 

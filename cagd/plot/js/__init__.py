@@ -16,6 +16,9 @@ _NEEDS = {"frames": ("frame_index",), "drag": ("frame_index",), "readout_table":
 
 @cache
 def code(name: str) -> str:
-    """The JavaScript of callback ``name`` (``frames``, ``drag``, ``handles``, ...)."""
+    """The JavaScript of callback ``name`` (``frames``, ``drag``, ``handles``, ...), without its
+    whole-line comments: every figure of a page carries its callbacks' code, and a third of it
+    was comments (they are read here, in the .js files)."""
     parts = [*_NEEDS.get(name, ()), name]
-    return "\n".join((_HERE / f"{part}.js").read_text(encoding="utf-8") for part in parts)
+    text = "\n".join((_HERE / f"{part}.js").read_text(encoding="utf-8") for part in parts)
+    return "\n".join(line for line in text.splitlines() if not line.lstrip().startswith("//"))
