@@ -297,19 +297,25 @@ HERMITE_ENDS = np.array([[0.0, 0.0], [1.0, 0.0]])
 TANGENT_LENGTH = 1.5  # |r'(0)| = |r'(1)| = 1.5 |p1 − p0|
 
 
+def _end_derivatives(p0: complex, p1: complex, theta0, theta1) -> tuple[complex, complex]:
+    """r′(0) and r′(1) of the figure: length 1.5 |p1 − p0|, at the angles θ0, θ1 (degrees) to
+    the chord."""
+    return tuple(TANGENT_LENGTH * (p1 - p0) * np.exp(1j * np.radians(theta)) for theta in (theta0, theta1))
+
+
 def _in_chord_frame(theta0, theta1):
-    """The Hermite data of the chord from 0 to 1: end derivatives of length 1.5 at the angles
-    θ0, θ1 (degrees) to the chord."""
-    d0 = TANGENT_LENGTH * np.exp(1j * np.radians(theta0))
-    d1 = TANGENT_LENGTH * np.exp(1j * np.radians(theta1))
-    return 0j, 1 + 0j, d0, d1
+    """The Hermite data of the chord from 0 to 1."""
+    return (0j, 1 + 0j, *_end_derivatives(0j, 1 + 0j, theta0, theta1))
 
 
 def _tangent_handle(i: int, theta) -> list:
-    """Tangent handle i, p0 + d0/3 (i = 0) or p1 − d1/3 (i = 1), as the complex coefficients of
-    (p0, p1): p0 + (p1 − p0) s = (1 − s) p0 + s p1."""
-    s = TANGENT_LENGTH / 3 * np.exp(1j * np.radians(theta))
-    s = s if i == 0 else 1 - s
+    """Tangent handle i at the angle θ: the cubic Hermite control point b1 = p0 + r′(0)/3 (i = 0)
+    or b2 = p1 − r′(1)/3 (i = 1), given by cagd for the chord 0 -> 1 as s = b_(i+1), so as the
+    complex coefficients of (p0, p1): p0 + (p1 − p0) s = (1 − s) p0 + s p1."""
+    _, _, d0, d1 = _in_chord_frame(theta, theta)
+    cubic = bernstein.cubic_hermite(np.array([0.0, 0.0]), np.array([1.0, 0.0]),
+                                    np.array([d0.real, d0.imag]), np.array([d1.real, d1.imag]))
+    s = complex(*cubic[1 + i])
     return [1 - s, s]
 
 
@@ -338,8 +344,7 @@ def hermite_figure(theta0: float = 45.0, theta1: float = -45.0):
     def compute(theta0, theta1, points=HERMITE_ENDS):
         ends = np.asarray(points, dtype=float)
         p0, p1 = complex(*ends[0]), complex(*ends[1])
-        d0 = TANGENT_LENGTH * (p1 - p0) * np.exp(1j * np.radians(theta0))
-        d1 = TANGENT_LENGTH * (p1 - p0) * np.exp(1j * np.radians(theta1))
+        d0, d1 = _end_derivatives(p0, p1, theta0, theta1)
         found = ph.hermite_quintics(p0, p1, d0, d1)
         good = ph.good_of(found)
         cubic = bernstein.cubic_hermite(ends[0], ends[1], np.array([d0.real, d0.imag]),
