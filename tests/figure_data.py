@@ -63,3 +63,28 @@ def frame_tolerances(fig, names=None) -> dict:
                     out[(name, column)] = max(2e-6, span / FRAME_LEVELS * (1 + 1e-9))
         _FRAME_TOLERANCES[key] = out
     return _FRAME_TOLERANCES[key]
+
+
+def frame_map_tolerances(fig) -> dict:
+    """``{(target, column): atol}`` for the sources the page draws from its frames
+    (Figure.draw_from_frames): the browser applies cagd's matrices to control points rounded to
+    the frames' levels, so a drawn column is off by at most (the largest row sum of |matrix|) x
+    (the input's rounding); for a rational map also (the weights' rounding) x (the reach of the
+    points) x (row sum) / (the least weighted row sum). Twice that, computed here from compute's
+    own frames and the maps' matrices."""
+    if not fig.frame_maps:
+        return {}
+    levels = frame_tolerances(fig)
+    frames = fig.frames()
+    out = {}
+    for m in fig.frame_maps:
+        matrices = fig.map_matrices(m)
+        row_sum = max(float(np.abs(a).sum(axis=1).max()) for a in matrices)
+        tol = row_sum * levels.get((m.from_source, m.input), 2e-6)
+        if m.weights is not None:
+            reach = max(float(np.abs(f[m.from_source][m.input]).max()) for f in frames)
+            least = min(float((matrices[k if len(matrices) > 1 else 0] @ np.asarray(f[m.from_source][m.weights])).min())
+                        for k, f in enumerate(frames))
+            tol += levels.get((m.from_source, m.weights), 2e-6) * 2 * reach * row_sum / least
+        out[(m.target, m.column)] = 2 * tol + 1e-12
+    return out

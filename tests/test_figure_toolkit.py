@@ -300,6 +300,51 @@ def _canonical(page: str) -> str:
     return re.sub(pattern, lambda m: names.setdefault(m.group(0), f"id{len(names)}"), page)
 
 
+def test_live_sends_only_the_columns_that_changed():
+    """Moving ε changes the curves' y, not their x: the kernel sends Bokeh only the y columns
+    (each column is messages to the page), and the whole source when a length changes."""
+    fig = REGISTRY["C2.E1-convexity"]()
+    box = live.widget(fig)
+    events = []
+    box.cagd_sources["curve"].document.on_change(events.append)
+    control = box.cagd_controls["eps"] if "eps" in box.cagd_controls else next(iter(box.cagd_controls.values()))
+    control.value = control.value + control.step
+    sent = {e.model.name.split("/")[-1]: e.cols for e in events if type(e).__name__ == "ColumnDataChangedEvent"}
+    assert sent["curve"] == ["y"] and sent["polygon"] == ["y"], sent
+    fig = REGISTRY["S2.1-basis"]()  # the degree changes the number of curves: whole sources
+    box = live.widget(fig)
+    (control,) = fig.controls
+    widget = box.cagd_controls[control.name]
+    widget.value = control.grid[-1] if widget.value != control.grid[-1] else control.grid[0]
+    for name, source in box.cagd_sources.items():  # the page holds cagd's data, lengths and all
+        assert_data_equal(dict(source.data), fig.compute(**{control.name: widget.value})[name])
+
+
+def test_live_errors_appear_and_go_without_touching_the_box_otherwise():
+    """An exception in compute goes to the box under the figure (in a kernel it shows there;
+    here it is raised); the next good value clears the box, and later steps leave it alone."""
+    fig = REGISTRY["C2.E1-convexity"]()
+    good = fig.compute
+    box = live.widget(fig)
+    control = next(iter(box.cagd_controls.values()))
+    errors = [c for c in box.children if type(c).__name__ == "Output"][0]
+    cleared = []
+    original_clear = errors.clear_output
+    errors.clear_output = lambda *a, **k: (cleared.append(1), original_clear(*a, **k))
+
+    def failing(**values):
+        raise ValueError("eps must be positive (a test)")
+
+    fig.compute = failing
+    with pytest.raises(ValueError, match="a test"):
+        control.value = control.value + control.step
+    assert len(cleared) == 1
+    fig.compute = good
+    control.value = control.value + control.step  # clears the error
+    control.value = control.value - control.step  # nothing to clear
+    assert len(cleared) == 2
+
+
 @pytest.mark.parametrize("fid", ["C2.2-quartic", "C2.E1-convexity", "C3.T3.1-de-casteljau", "C4.4-weights",
                                  "S3.2-farin-points", "C4.1-quarter-circle"])
 def test_a_figure_renders_static_live_static_with_the_same_page(fid):
@@ -561,6 +606,74 @@ def test_map_of_products_needs_a_pair_of_columns_and_a_known_kind():
         LinearMap("t", "x", np.eye(3), input=("x", "y"), products="real", weights="w")
     with pytest.raises(ValueError, match="input must be a column name"):
         LinearMap("t", "x", np.eye(3), input=("x", "y"))
+
+
+def _frame_map_figures():
+    return [f for f in FIGURE_IDS if REGISTRY[f]().frame_maps]
+
+
+def test_some_figures_draw_curves_from_their_frames():
+    assert {"S2.3-affine", "C3.5-joins", "C4.1-quarter-circle", "C4.3-gc1-circle", "C4.5-arc",
+            "S3-standard-form"} <= set(_frame_map_figures())
+
+
+@pytest.mark.parametrize("fid", _frame_map_figures())
+def test_frame_maps_agree_with_compute(fid):
+    """What the page draws from a frame's sources (Figure.draw_from_frames: cagd's matrix times
+    the frame's control points) is compute's source, in every frame."""
+    fig = REGISTRY[fid]()
+    for k, (values, frame) in enumerate(zip(fig.frame_values(), fig.frames())):
+        for m in fig.frame_maps:
+            matrices = fig.map_matrices(m)
+            matrix = matrices[k if len(matrices) > 1 else 0]
+            got = m.apply(matrix, fig.map_offset(m, matrix, values), frame[m.from_source])
+            np.testing.assert_allclose(got, frame[m.target][m.column], rtol=1e-12, atol=1e-12,
+                                       err_msg=f"{fid}: {m.target}.{m.column} at {values}")
+
+
+@pytest.mark.parametrize("fid", _frame_map_figures())
+def test_sources_drawn_from_frames_are_not_in_the_frames(fid):
+    """The page carries the control points in its frames and draws the curve with drag.js when
+    they change (or the frame does): the curve's own frames are not sent."""
+    from cagd.plot.fresh import FreshModels
+
+    fig = REGISTRY[fid]()
+    html = static.html(fig)
+    models = FreshModels(fig)
+    callbacks_before = {n: len(s.js_property_callbacks.get("change", [])) for n, s in models.sources.items()}
+    from cagd.plot import callbacks
+    callbacks.frame_maps(fig, models, [], [])
+    for m in fig.frame_maps:
+        wired = models.sources[m.from_source].js_property_callbacks["change"]
+        assert len(wired) == callbacks_before[m.from_source] + 1
+        (callback,) = wired[-1:]
+        assert callback.code == code_of("drag") and callback.args["points"] is models.sources[m.from_source]
+        assert f'"name":"{fid}/{m.target}"' in html
+    # a frames row is [source name, column, codes, ...]: the control points (or weights) that
+    # change have one, the curve none
+    frames = fig.frames()
+    for m in fig.frame_maps:
+        for column in (m.input, m.weights):
+            if column is not None and any(not np.array_equal(f[m.from_source][column], frames[0][m.from_source][column])
+                                          for f in frames):
+                assert f'["{m.from_source}","{column}",{{"type":"ndarray"' in html, (m.from_source, column)
+        assert f'["{m.target}","{m.column}",' not in html, (m.target, m.column)
+
+
+def test_draw_from_frames_needs_a_frame_source_and_no_drag():
+    fig = REGISTRY["S2.3-affine"]()
+    with pytest.raises(ValueError, match="must read from_source, a source of the frames"):
+        fig.draw_from_frames([LinearMap("curve", "x", np.eye(4)[[0]])])
+    with pytest.raises(ValueError, match="not another map's target"):
+        fig.draw_from_frames([LinearMap("curve", "x", np.eye(4)[[0]], input="x", from_source="curve")])
+    drag = REGISTRY["C3.T3.1-de-casteljau"]()
+    with pytest.raises(ValueError, match="draws with its drag maps"):
+        drag.draw_from_frames([LinearMap("curve", "x", np.eye(4), input="x", from_source="points")])
+
+
+def code_of(name):
+    from cagd.plot.js import code
+    return code(name)
 
 
 def _drag_figures():

@@ -14,7 +14,7 @@ from .figure import Figure
 from .fresh import FreshModels
 from .js import code
 
-__all__ = ["drag", "handles", "stop_handles", "column_slider", "readout_table"]
+__all__ = ["drag", "frame_maps", "handles", "stop_handles", "column_slider", "readout_table"]
 
 
 def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_sets: list) -> CustomJS:
@@ -26,11 +26,9 @@ def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_s
     the frame of ``matrix_sets`` (:meth:`Figure.matrix_sets`); with one frame, pass none.
     """
     sets, which = matrix_sets
-    maps = [[models.sources[m.target], m.column, k, m.input if isinstance(m.input, str) else list(m.input),
-             m.weights, m.products, m.complex_part, models.sources[m.from_source] if m.from_source else None]
-            for m, k in zip(fig.drag.maps, which)]
-    callback = CustomJS(args=dict(points=models.sources[fig.drag.points], pinned=fig.drag.pinned, maps=maps,
-                                  matrix_sets=sets, controls=controls, grids=grids),
+    callback = CustomJS(args=dict(points=models.sources[fig.drag.points], pinned=fig.drag.pinned,
+                                  maps=_map_rows(fig.drag.maps, which, models), matrix_sets=sets,
+                                  controls=controls, grids=grids),
                         code=code("drag"))
     # "change", not "data": Bokeh's PointDrawTool edits the data in place while the pointer
     # moves and signals only "change" until it is released; the curve must follow the pointer
@@ -38,6 +36,32 @@ def drag(fig: Figure, models: FreshModels, controls: list, grids: list, matrix_s
     if fig.drag.handles is not None:
         handles(fig, models)
     return callback
+
+
+def _map_rows(maps: list, which: list[int], models: FreshModels, points: str | None = None) -> list:
+    """The maps as js/drag.js reads them; a map reading ``points`` (the source the callback is
+    given) reads it as the points."""
+    return [[models.sources[m.target], m.column, k, m.input if isinstance(m.input, str) else list(m.input),
+             m.weights, m.products, m.complex_part,
+             models.sources[m.from_source] if m.from_source not in (None, points) else None]
+            for m, k in zip(maps, which)]
+
+
+def frame_maps(fig: Figure, models: FreshModels, controls: list, grids: list) -> None:
+    """Sources drawn from sources of the frames (:meth:`Figure.draw_from_frames`): when the
+    frames callback sets a source, js/drag.js draws from it, with the matrices of the frame of
+    ``controls`` (one callback per source read)."""
+    reading: dict[str, list] = {}
+    for m in fig.frame_maps:
+        reading.setdefault(m.from_source, []).append(m)
+    for name, maps in reading.items():
+        sets, which = fig.matrix_sets(maps=maps)
+        callback = CustomJS(args=dict(points=models.sources[name], pinned={}, maps=_map_rows(maps, which, models, name),
+                                      matrix_sets=sets, controls=controls, grids=grids),
+                            code=code("drag"))
+        models.sources[name].js_on_change("change", callback)
+        for w in controls:  # a matrix may change with the frame while the source does not
+            w.js_on_change("value", callback)
 
 
 def handles(fig: Figure, models: FreshModels) -> None:

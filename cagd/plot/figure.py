@@ -420,6 +420,7 @@ class Figure:
         self.sources: dict[str, ColumnDataSource] = {}
         self.layout = None
         self.drag: Drag | None = None
+        self.frame_maps: list[LinearMap] = []
         self.table: ReadoutTable | None = None
         self._table_entries = None
         self._initial = compute(**self.initial_values())
@@ -516,6 +517,26 @@ class Figure:
         plot.toolbar.active_tap = tool
         plot.toolbar.active_drag = tool
 
+    def draw_from_frames(self, maps) -> None:
+        """Let the browser draw sources from others that the frames carry, as a drag does from
+        the dragged points: a curve from its control points, with one ``cagd`` matrix, instead
+        of a copy of the curve in every frame (page weight). Each map (:class:`LinearMap`) reads
+        ``from_source``, a source of the frames (not another map's target); its matrix is fixed
+        or a function of the frame controls. ``compute`` must give the same numbers (the tests
+        check it). In JupyterLab ``compute`` sends every source, these too. A figure with
+        draggable points draws with its drag maps instead."""
+        if self.drag is not None:
+            raise ValueError(f"figure {self.id!r}: a figure with draggable points draws with its drag maps")
+        maps = list(maps)
+        targets = {m.target for m in maps}
+        for m in maps:
+            if m.from_source is None or m.from_source in targets:
+                raise ValueError(f"figure {self.id!r}: the map of {m.target!r}.{m.column} must read from_source, "
+                                 f"a source of the frames (not another map's target); got {m.from_source!r}")
+            self.source(m.from_source)
+            self.source(m.target)
+        self.frame_maps = maps
+
     def _check_stop_handles(self, h: StopHandles) -> None:
         sliders = {c.name: c for c in self.frame_controls if isinstance(c, Slider)}
         if any(name not in sliders for name in h.sliders):
@@ -609,7 +630,7 @@ class Figure:
         offset = m.offset(**values) if callable(m.offset) else m.offset
         return np.broadcast_to(np.asarray(offset, dtype=matrix.dtype), (matrix.shape[0],)).copy()
 
-    def matrix_sets(self, values: dict | None = None) -> tuple[list, list[int]]:
+    def matrix_sets(self, values: dict | None = None, maps: list | None = None) -> tuple[list, list[int]]:
         """The drag maps' matrices as the browser reads them, and for each map its set.
 
         The x and y maps of a curve share their matrix: each distinct (matrix, offset) is one
@@ -617,12 +638,13 @@ class Figure:
         frame's flat matrix one after the other in one float64 array, their offsets likewise,
         ``shapes`` the rows and columns of each frame in turn, and ``parts`` 2 for a complex
         matrix (sent as its real parts followed by its imaginary parts), else 1. One frame per
-        frame of the controls, or the single one for ``values``. One array for all frames,
+        frame of the controls, or the single one for ``values``. ``maps``: the drag's maps, or
+        others (:meth:`draw_from_frames`). One array for all frames,
         not one per frame: gzip then finds what neighbouring frames share, and the page
         carries no per-array overhead (a tenth of the bytes, with no rounding).
         """
         sets, index_of, which = [], {}, []
-        for m in self.drag.maps:
+        for m in (self.drag.maps if maps is None else maps):
             key = (id(m.matrix), None if m.offset is None else id(m.offset))
             if key not in index_of:
                 index_of[key] = len(sets)

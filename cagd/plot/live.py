@@ -15,7 +15,7 @@ from __future__ import annotations
 import html
 
 from . import callbacks
-from .figure import Figure, same_data
+from .figure import Figure, same_values
 from .fresh import FreshModels
 
 __all__ = ["widget"]
@@ -46,26 +46,40 @@ def widget(fig: Figure):
     elif fig.column_sliders:
         raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
 
+    def recompute():
+        values = frame_values()
+        if drag is not None:
+            points = sources[fig.drag.points]
+            for c in fig.column_sliders:  # a weight slider sets its entry of the points
+                entries = list(points.data[c.column])
+                if entries[c.index] != controls[c.name].value:
+                    entries[c.index] = controls[c.name].value
+                    points.data = dict(points.data, **{c.column: entries})
+            if fig.frame_controls:  # the drag's matrices for the new control values
+                drag.args = dict(drag.args, matrix_sets=fig.matrix_sets(values)[0])
+            for name, slider in hidden.items():  # what the stop handles compare with
+                slider.value = controls[name].value
+            values.update(fig.drag_values(points.data))
+        data = fig.compute(**values)
+        for name, src in sources.items():
+            _send_changes(src, data[name])
+
+    showing = []  # whether an error is shown under the figure
+
     def redraw(_change=None):
-        with errors:
+        # The error box is touched only when an error comes or goes: entering it, and clearing
+        # it, are messages to the page on every step (speed in JupyterLab, benchmarks/live_speed.py)
+        try:
+            recompute()
+        except Exception:
             errors.clear_output()
-            values = frame_values()
-            if drag is not None:
-                points = sources[fig.drag.points]
-                for c in fig.column_sliders:  # a weight slider sets its entry of the points
-                    entries = list(points.data[c.column])
-                    if entries[c.index] != controls[c.name].value:
-                        entries[c.index] = controls[c.name].value
-                        points.data = dict(points.data, **{c.column: entries})
-                if fig.frame_controls:  # the drag's matrices for the new control values
-                    drag.args = dict(drag.args, matrix_sets=fig.matrix_sets(values)[0])
-                for name, slider in hidden.items():  # what the stop handles compare with
-                    slider.value = controls[name].value
-                values.update(fig.drag_values(points.data))
-            data = fig.compute(**values)
-            for name, src in sources.items():
-                if not same_data(src.data, data[name]):  # send only what changed
-                    src.data = dict(data[name])
+            showing[:] = [True]
+            with errors:  # in a kernel the box shows the traceback (and keeps it); else it is raised
+                raise
+            return
+        if showing:
+            errors.clear_output()
+            showing.clear()
 
     for w in controls.values():
         w.observe(redraw, names="value")
@@ -76,6 +90,21 @@ def widget(fig: Figure):
     box.cagd_figure = fig
     return box
 
+
+
+def _send_changes(src, new: dict) -> None:
+    """Give the Bokeh source ``src`` the columns ``new``, sending only the columns that changed
+    (a curve's x stays while its y moves): Bokeh sends each changed column to the page, and
+    fewer columns are fewer comm messages. All columns at once when the columns or a length
+    change, so the page never sees columns of different lengths."""
+    old = src.data
+    changed = {c: v for c, v in new.items() if c not in old or not same_values(old[c], v)}
+    if not changed:
+        return
+    if set(old) != set(new) or any(len(old[c]) != len(v) for c, v in changed.items()):
+        src.data = dict(new)
+    else:
+        src.data.update(changed)
 
 
 def _follow_stop_handles(fig: Figure, models, controls: dict) -> dict:

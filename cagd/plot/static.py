@@ -17,6 +17,7 @@ import numpy as np
 from bokeh.embed import components
 from bokeh.layouts import column, row
 from bokeh.models import CustomJS
+from bokeh.settings import settings
 
 from . import callbacks
 from .figure import Figure, same_values
@@ -52,14 +53,22 @@ def html(fig: Figure) -> str:
     elif fig.column_sliders:
         raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
     elif frame_widgets:
-        callback = _frames_callback(fig, models, frame_widgets, grids, list(fig.sources))
+        drawn = {m.target for m in fig.frame_maps}  # drawn by the browser from other sources
+        callback = _frames_callback(fig, models, frame_widgets, grids, [n for n in fig.sources if n not in drawn])
+        callbacks.frame_maps(fig, models, frame_widgets, grids)
     for w in frame_widgets:
         w.js_on_change("value", callback)
     parts = [models.layout]
     if widgets:
         parts.insert(0, row(*widgets.values(), sizing_mode="stretch_width",
                             stylesheets=[":host { flex-wrap: wrap; column-gap: 24px; }"]))
-    script, div = components(column(*parts, sizing_mode="stretch_width"))
+    # BokehJS's arrays go into the page gzip-compressed (at level 2 by default; level 9 makes
+    # the figures of a chapter 2-4 % lighter, at no cost in the browser)
+    settings.compression_level.set_value(9)
+    try:
+        script, div = components(column(*parts, sizing_mode="stretch_width"))
+    finally:
+        settings.compression_level.unset_value()
     return figure_element(fig, div + script)
 
 

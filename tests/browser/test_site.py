@@ -17,7 +17,7 @@ import pytest
 import yaml
 
 from cagd.plot import REGISTRY, Slider
-from figure_data import assert_same_sources, frame_tolerances
+from figure_data import assert_same_sources, frame_map_tolerances, frame_tolerances
 
 pytestmark = pytest.mark.browser
 
@@ -118,8 +118,9 @@ def _assert_shows(fig, shown: dict, expected: dict, where: str) -> None:
     float64 rounding, frames (16-bit levels in the page, cagd.plot.static.pack_column) to one
     level of each column's range. A drag figure's sources that no map draws (a readout, graphs
     of the controls only) are frames too."""
-    if fig.drag is None:
-        assert_same_sources(shown, expected, where, rtol=2e-6, atol=2e-6, column_atol=frame_tolerances(fig))
+    if fig.drag is None:  # frames, and what the page draws from them (Figure.draw_from_frames)
+        assert_same_sources(shown, expected, where, rtol=2e-6, atol=2e-6,
+                            column_atol={**frame_tolerances(fig), **frame_map_tolerances(fig)})
         return
     drawn = {m.target for m in fig.drag.maps} | {fig.drag.points}
     assert_same_sources(shown, {k: v for k, v in expected.items() if k in drawn}, where, rtol=1e-9, atol=1e-12)

@@ -234,6 +234,8 @@ def joins_figure(alpha: float = 1.5, eta: float = 1.0):
     k.line(T, curves.curvature(JOIN_FIRST, T), color=style.CURVE, line_width=2)
     k.line("x", "y", source=fig.source("q curvature"), color=style.PALETTE["orange"], line_width=2)
     parts.guide(k, 1, "height", dash="dotted")
+    # the page draws Q itself, from each frame's control points
+    fig.draw_from_frames(parts.xy_maps("q curve", bernstein.basis_matrix(3, T), from_source="q"))
     fig.layout = fig.with_readout("label", style.side_by_side(p, k))
     return fig
 
@@ -357,6 +359,8 @@ def affine_figure(angle: float = 30.0, shear: float = 0.5):
     p.scatter("x", "y", source=fig.source("samples"), color=style.PALETTE["orange"], size=7,
               legend_label="mapped points of the curve")
     style.legend_below(p, ncols=2)
+    # the page draws the curve of the mapped points itself, from the frames' control points
+    fig.draw_from_frames(parts.xy_maps("curve", bernstein.basis_matrix(len(CUBIC) - 1, T), from_source="points"))
     fig.layout = p
     return fig
 

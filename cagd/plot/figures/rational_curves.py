@@ -93,6 +93,8 @@ def quarter_circle_figure(lam: float = circle.LAMBDA0):
     q = style.new_plot("radial error ε(t) (axis follows the data)", x_range=(-0.02, 1.02), x_label="t",
                        y_label="ε")
     q.line("x", "y", source=fig.source("error"), color=style.SECOND, line_width=2)
+    # the page draws the cubic itself, from each frame's control points
+    fig.draw_from_frames(parts.xy_maps("curve", bernstein.basis_matrix(3, T), from_source="polygon"))
     fig.layout = fig.with_readout("label", style.side_by_side(p, q))
     return fig
 
@@ -153,7 +155,8 @@ def circular_arc_figure(theta: float = 0.0):
         radius_error = np.max(np.abs(np.hypot(curve[:, 0], curve[:, 1]) - 1))
         text = (f"θ = {theta:.2f}: λ = {lam:.4f}, ω = {omega:.4f}; "
                 f"max | |P(t)| − 1 | = {radius_error:.1e}")
-        return {"curve": parts.xy(curve), "polygon": parts.xy(arc.points), "label": {"text": [text]}}
+        return {"curve": parts.xy(curve), "polygon": {**parts.xy(arc.points), "w": np.asarray(arc.weights, float)},
+                "label": {"text": [text]}}
 
     fig = Figure("C4.5-arc", compute, [Slider("theta", "θ", -0.5, 1.5, 0.02, theta)],
                  caption="An exact circular arc, symmetric about the y-axis, from (cos θ, sin θ) "
@@ -163,6 +166,8 @@ def circular_arc_figure(theta: float = 0.0):
                  alt="The unit circle in grey, a rational cubic arc on it in blue and its control "
                      "polygon; a slider changes the angle θ of the arc's end points.")
     p = _against_the_circle(fig, "exact arc", (-2.2, 2.2), (-1.3, 2.6), "rational cubic")
+    # the page draws the arc itself, from each frame's control points and weights
+    fig.draw_from_frames(parts.xy_maps("curve", bernstein.basis_matrix(3, T), weights="w", from_source="polygon"))
     fig.layout = fig.with_readout("label", p)
     return fig
 
@@ -303,7 +308,7 @@ def standard_form_figure(w0: float = 2.5, w3: float = 0.5):
         w_std = rational.standard_form(points, w)
         rho = (w3 / w0) ** (1 / 3)  # the ρ of the proof: R̃(t) = R(φ(t)), φ = mobius(., ρ)
         text = f"w = ({_numbers(w, 2)})  →  standard form w̃ = ({_numbers(w_std)});  ρ = (w₃/w₀)^(1/3) = {rho:.3f}"
-        return {"polygon": parts.xy(points), "curve": parts.xy(rational.evaluate(points, w, T_FRAMES)),
+        return {"polygon": {**parts.xy(points), "w": w}, "curve": parts.xy(rational.evaluate(points, w, T_FRAMES)),
                 "original": parts.xy(rational.evaluate(points, w, T_DOTS)),
                 "standard": parts.xy(rational.evaluate(points, w_std, T_DOTS)),
                 "phi": {"x": phi_t, "y": rational.mobius(phi_t, rho)},
@@ -336,6 +341,9 @@ def standard_form_figure(w0: float = 2.5, w3: float = 0.5):
     q.line("x", "y", source=fig.source("phi"), color=style.REFERENCE, line_width=2)
     q.scatter("x", "y", source=fig.source("phi dots"), marker="diamond", size=10, color=style.REFERENCE,
               fill_color="white", line_width=2)
+    # the page draws the curve itself, from the control points and each frame's weights
+    fig.draw_from_frames(parts.xy_maps("curve", bernstein.basis_matrix(len(points) - 1, T_FRAMES), weights="w",
+                                       from_source="polygon"))
     fig.layout = fig.with_readout("label", style.side_by_side(p, q))
     return fig
 
@@ -497,6 +505,9 @@ def gc1_circle_figure(lam: float = 0.55):
                  alt="A closed curve of four cubic Bézier arcs around the unit circle, with the twelve-"
                      "edge control polygon; a slider changes λ.")
     p = _against_the_circle(fig, "four quarter arcs", (-1.6, 1.6), (-1.6, 1.6), "GC1 curve")
+    # the page draws the four arcs itself, each from its four control points in the polygon
+    fig.draw_from_frames(parts.xy_maps("curve", np.kron(np.eye(4), bernstein.basis_matrix(3, T)),
+                                       from_source="polygon"))
     fig.layout = fig.with_readout("label", p)
     return fig
 
