@@ -235,6 +235,7 @@ def _add_bokeh_to_figure_pages(app, pagename, templatename, context, doctree):
         for _, target in _bokeh_files():
             app.add_js_file(target, priority=300)
         app.add_js_file("cagd-a11y.js", priority=310)
+        app.add_js_file("cagd-offscreen.js", priority=310)  # redraw speed, book/assets/cagd.css
 
 
 # The book's TeX: base macros, plus the AMS package (\\tag, \\operatorname, \\dfrac, aligned
