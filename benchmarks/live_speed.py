@@ -18,7 +18,7 @@ and compute p50, what the kernel sent per press (messages, kB), then totals and 
 Reuses the JupyterLab server and page helpers of ``tests/browser/test_jupyterlab.py`` (one private
 server on 127.0.0.1 with a token, user dirs in a temp dir, a copy of ``book/``). Run:
 
-    .venv/bin/python benchmarks/live_speed.py                       # every chapter, ~5 min on 2 cores
+    .venv/bin/python benchmarks/live_speed.py                       # every chapter, ~7-8 min on 2 cores
     .venv/bin/python benchmarks/live_speed.py --figures C2.E1-convexity --presses 20 --breakdown C2.E1-convexity
     .venv/bin/python benchmarks/live_speed.py --pages bernstein.md --presses 5
 """
@@ -175,6 +175,16 @@ _INSTALL_JS = r"""
       ls.events.push({k: args.direction, t: now(), msg});
     });
   }
+  // BokehJS applying the kernel's patches: how long each Document.apply_json_patch takes
+  const Document = Bokeh.require('document').Document;
+  if (!Document.prototype.__liveSpeed) {
+    const apply = Document.prototype.apply_json_patch;
+    Document.prototype.apply_json_patch = function (...a) {
+      const t0 = now();
+      try { return apply.apply(this, a); } finally { if (ls.armed) ls.events.push({k: 'apply', t: t0, end: now()}); }
+    };
+    Document.prototype.__liveSpeed = true;
+  }
   // every named model of the figure, in every Bokeh document: its change signal
   let count = 0;
   for (const doc of Bokeh.documents) {
@@ -247,6 +257,11 @@ _COLLECT_JS = r"""
   return {
     key_epoch: key.epoch,
     sends: sends.length,
+    // what the page sent back to the kernel after the widget's update (jupyter_bokeh's "jsevent"s)
+    echoes: sends.slice(1).map(e => { const d = e.msg.content.data || {}, c = d.content || {};
+                                      return [c.kind || d.method, c.attr || (c.cols ? 'cols' : ''),
+                                              JSON.stringify(d).length]; }),
+    echoes_sent: sends.length > 1 ? [rel(sends[1].t), rel(sends[sends.length - 1].t)] : null,
     sent: rel(sent.t),
     kernel_busy_epoch: kdate(busy),
     first_patch: patches.length ? rel(patches[0].t) : null,
@@ -263,6 +278,7 @@ _COLLECT_JS = r"""
     last_change: last ? rel(last.t) : null,
     painted: last ? rel(last.paint) : null,
     changed: [...new Set(changes.map(e => e.name))],
+    applies: ev.filter(e => e.k === 'apply').map(e => [rel(e.t), e.end - e.t]),
     change_times: changes.map(e => [e.name, rel(e.t), rel(e.paint)]),
   };
 }
@@ -277,7 +293,7 @@ def _pct(values, q):
 class Run:
     """One JupyterLab server and one Chromium page for the whole run."""
 
-    def __init__(self, log):
+    def __init__(self):
         self.tmp = Path(tempfile.mkdtemp(prefix="cagd-live-speed-"))
         root = self.tmp / "root"
         root.mkdir()
@@ -322,7 +338,6 @@ def open_chapter(page, name: str):
     cells = page.evaluate(lab._CELLS_JS)
     if cells["errors"]:
         raise RuntimeError(f"cells of {name} failed: {cells['errors']}")
-    return wait
 
 
 def close_chapter(page):
@@ -330,7 +345,7 @@ def close_chapter(page):
                      await w.sessionContext.shutdown(); w.dispose(); }""")
 
 
-def measure_figure(page, wait, fid: str, control: dict, presses: int) -> list[dict]:
+def measure_figure(page, fid: str, control: dict, presses: int) -> list[dict]:
     slider = lab._figure_slider(page, lambda limit: limit, fid, control["label"])
     handle = slider.locator(".noUi-handle")
     page.evaluate(_INSTALL_JS, fid)
@@ -415,6 +430,15 @@ def print_breakdown(fid: str, rows: list[dict]):
           f"{rows[0]['bytes'] / 1e3:.1f} kB per press; other comm messages: {rows[0]['others']}")
     print(f"  a patch message's trip kernel -> page (kernel's send date to the page's receipt): median "
           f"{_pct([r['lag_median'] for r in rows], 50):.1f} ms, largest {_pct([r['lag_max'] for r in rows], 50):.1f} ms (p50 over presses)")
+    echoes = rows[0]["echoes"]
+    if echoes:
+        print(f"  the page sent {len(echoes)} messages back to the kernel per press (jupyter_bokeh 'jsevent's, "
+              f"{sum(e[2] for e in echoes) / 1e3:.1f} kB JSON), from {_pct([r['echoes_sent'][0] for r in rows if r['echoes_sent']], 50):.1f}"
+              f" to {_pct([r['echoes_sent'][1] for r in rows if r['echoes_sent']], 50):.1f} ms: "
+              + ", ".join(f"{k} {a} ({n / 1e3:.1f} kB)" for k, a, n in echoes))
+    applies = [sum(d for _, d in r["applies"]) for r in rows]
+    print(f"  BokehJS Document.apply_json_patch: {len(rows[0]['applies'])} calls per press, together "
+          f"{_pct(applies, 50):.1f} ms [p95 {_pct(applies, 95):.1f}] of the page's main thread")
     print("  per model (p50 of its last change, and of 2 rAF after it):")
     for name in rows[0]["changed"]:
         last = [[t for n, t, _ in r["change_times"] if n == name][-1:] for r in rows]
@@ -440,7 +464,7 @@ def main(argv=None) -> int:
         pages = [p for p in pages if any(_shown_on(f, p) for f in args.figures)]
     started = time.monotonic()
     results, everything = [], {}
-    run = Run(None)
+    run = Run()
     try:
         with sync_playwright() as p:
             browser = p.chromium.launch(executable_path=lab.CHROMIUM, headless=True, args=lab.CHROMIUM_ARGS)
@@ -450,7 +474,7 @@ def main(argv=None) -> int:
             for name in pages:
                 t0 = time.monotonic()
                 print(f"[{time.monotonic() - started:5.0f} s] {name}: opening and running all cells ...", flush=True)
-                wait = open_chapter(page, name)
+                open_chapter(page, name)
                 if args.batch:
                     kernel_run(page, _KERNEL_BATCH)  # before the timing wrappers: they time the whole redraw
                 figures = json.loads(kernel_run(page, _KERNEL_HOOK))
@@ -468,7 +492,7 @@ def main(argv=None) -> int:
                         continue
                     control = sliders[0]
                     try:
-                        rows = measure_figure(page, wait, fid, control, args.presses)
+                        rows = measure_figure(page, fid, control, args.presses)
                     except Exception as error:  # noqa: BLE001 - a benchmark reports and goes on
                         results.append({"id": fid, "control": control, "note": f"failed: {error}"[:200]})
                         print(f"    {fid}: FAILED {error}"[:300], flush=True)
