@@ -614,7 +614,7 @@ def _frame_map_figures():
 
 def test_some_figures_draw_curves_from_their_frames():
     assert {"S2.3-affine", "C3.5-joins", "C4.1-quarter-circle", "C4.3-gc1-circle", "C4.5-arc",
-            "S3-standard-form"} <= set(_frame_map_figures())
+            "S3-standard-form", "C2.6-approximation"} <= set(_frame_map_figures())
 
 
 @pytest.mark.parametrize("fid", _frame_map_figures())
@@ -680,7 +680,7 @@ def _drag_figures():
     return [f for f in FIGURE_IDS if REGISTRY[f]().drag is not None]
 
 
-@pytest.mark.parametrize("fid", _drag_figures())
+@pytest.mark.parametrize("fid", _drag_figures() + _frame_map_figures())
 def test_matrix_sets_hold_every_frames_matrix_and_offset(fid):
     """The page's matrix sets (one array of every frame's matrices per set, Figure.matrix_sets)
     give back each map's matrix and offset of every frame (Figure.set_frame, as js/drag.js cuts
@@ -688,9 +688,10 @@ def test_matrix_sets_hold_every_frames_matrix_and_offset(fid):
     from cagd.plot.figure import _flat
 
     fig = REGISTRY[fid]()
-    sets, which = fig.matrix_sets()
+    maps = fig.drag.maps if fig.drag is not None else fig.frame_maps
+    sets, which = fig.matrix_sets(maps=maps)
     values = fig.frame_values()
-    for m, k in zip(fig.drag.maps, which):
+    for m, k in zip(maps, which):
         matrices = fig.map_matrices(m)
         for frame, matrix in enumerate(matrices):
             flat, rows, cols, offset = Figure.set_frame(sets[k], frame)
@@ -719,7 +720,7 @@ def test_drag_js_selects_the_frame_of_the_controls_from_a_matrix_set(tmp_path):
         # (values, shape), so that subarray() would return the whole array (a view is needed)
         sets_js = "[" + ",".join(
             f"[new NDArray({json.dumps(s[0].tolist())}), new NDArray({json.dumps(s[1].tolist())}), "
-            f"{json.dumps(s[2].tolist())}, {s[3]}]" for s in sets) + "]"
+            f"{json.dumps(s[2].tolist())}, {s[3]}, {json.dumps(s[4])}]" for s in sets) + "]"
         maps_js = json.dumps([["elevated", m.column, which[fig.drag.maps.index(m)], m.input] for m in maps])
         script = f"""
 const points = {{data: {json.dumps(points)}, change: {{emit() {{}}}}}};
@@ -765,7 +766,7 @@ const controls = [], grids = [];
 const targets = {{}};
 const kinds = ["real", "imag", "real_conj", "abs"];
 const maps = kinds.map(k => {{ targets[k] = {{data: {{}}}}; return [targets[k], "v", 0, ["x", "y"], null, k]; }});
-const matrix_sets = [[{json.dumps(matrix.ravel().tolist())}, {json.dumps(offset.tolist())}, [5, 6], 1]];
+const matrix_sets = [[{json.dumps(matrix.ravel().tolist())}, {json.dumps(offset.tolist())}, [5, 6], 1, false]];
 (function () {{  // the body of a CustomJS: a function
 {code("drag")}
 }})();
@@ -817,8 +818,8 @@ const maps = [[placed, "x", 0, ["x", "y"], null, null, "real", null],
               [drawn, "x", 1, "x", null, null, null, placed],
               [drawn, "y", 1, "y", null, null, null, placed],
               [held, "x", 1, "x", null, null, null, placed]];
-const matrix_sets = [[{json.dumps(_flat(complex_matrix).tolist())}, {json.dumps(_flat(offset).tolist())}, [4, 2], 2],
-                     [{json.dumps(basis.ravel().tolist())}, [0, 0, 0], [3, 4], 1]];
+const matrix_sets = [[{json.dumps(_flat(complex_matrix).tolist())}, {json.dumps(_flat(offset).tolist())}, [4, 2], 2, false],
+                     [{json.dumps(basis.ravel().tolist())}, [0, 0, 0], [3, 4], 1, false]];
 (function () {{  // the body of a CustomJS: a function
 {code("drag")}
 }})();

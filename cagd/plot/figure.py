@@ -634,8 +634,9 @@ class Figure:
         """The drag maps' matrices as the browser reads them, and for each map its set.
 
         The x and y maps of a curve share their matrix: each distinct (matrix, offset) is one
-        set, sent once (page weight). A set is ``[matrices, offsets, shapes, parts]``: every
-        frame's flat matrix one after the other in one float64 array, their offsets likewise,
+        set, sent once (page weight). A set is ``[matrices, offsets, shapes, parts, shared]``:
+        every frame's flat matrix one after the other in one float64 array (only the first when
+        ``shared``: a fixed matrix whose offset changes with the frame), their offsets likewise,
         ``shapes`` the rows and columns of each frame in turn, and ``parts`` 2 for a complex
         matrix (sent as its real parts followed by its imaginary parts), else 1. One frame per
         frame of the controls, or the single one for ``values``. ``maps``: the drag's maps, or
@@ -649,10 +650,11 @@ class Figure:
             if key not in index_of:
                 index_of[key] = len(sets)
                 frames = list(zip(self.map_matrices(m, values), self.map_frames(m, values)))
-                sets.append([np.concatenate([_flat(a) for a, _ in frames]),
+                shared = not callable(m.matrix)  # only the offset changes: the matrix is sent once
+                sets.append([np.concatenate([_flat(a) for a, _ in frames[:1 if shared else None]]),
                              np.concatenate([_flat(self.map_offset(m, a, v)) for a, v in frames]),
                              np.array([n for a, _ in frames for n in a.shape], dtype=np.int32),
-                             2 if m.complex_part else 1])
+                             2 if m.complex_part else 1, shared])
             which.append(index_of[key])
         return sets, which
 
@@ -660,11 +662,11 @@ class Figure:
     def set_frame(matrix_set: list, k: int) -> tuple[np.ndarray, int, int, np.ndarray]:
         """``(flat matrix, rows, cols, flat offset)`` of frame ``k`` of a set of
         :meth:`matrix_sets`, as js/drag.js reads it (frame 0 of a single-frame set)."""
-        matrices, offsets, shapes, parts = matrix_set
+        matrices, offsets, shapes, parts, shared = matrix_set
         frames = len(shapes) // 2
         k = k if frames > 1 else 0
         sizes = [(shapes[2 * f] * shapes[2 * f + 1] * parts, shapes[2 * f] * parts) for f in range(frames)]
-        at = sum(n for n, _ in sizes[:k])
+        at = 0 if shared else sum(n for n, _ in sizes[:k])
         off = sum(r for _, r in sizes[:k])
         n, r = sizes[k]
         return matrices[at:at + n], int(shapes[2 * k]), int(shapes[2 * k + 1]), offsets[off:off + r]

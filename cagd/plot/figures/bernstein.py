@@ -354,6 +354,9 @@ def approximation_figure(n: int = 5):
     q = style.new_plot("error f − Bⁿf", y_label="error", x_label="x", y_range=(-0.6, 0.6))
     q.line("x", "y", source=fig.source("error"), color=style.SECOND, line_width=2)
     parts.guide(q)
+    # the page draws the error itself, f(x) − Bⁿf(x) from each frame's Bⁿf (the offset: f, per menu entry)
+    fig.draw_from_frames([LinearMap("error", "y", -np.eye(len(T)), from_source="approx",
+                                    offset=lambda f, n: APPROXIMATED[f](T))])
     fig.layout = fig.with_readout("label", style.side_by_side(p, q))
     return fig
 

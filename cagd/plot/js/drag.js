@@ -15,9 +15,9 @@
 // dragged) is left where the pointer puts it: the drag tool moves it by pointer differences.
 // args: points, pinned {column: values},
 //       maps [[target, column, set, input, weights, products, part, source]],
-//       matrix_sets [[matrices, offsets, shapes, parts]] (Figure.matrix_sets: the flat matrices
-//       and offsets of every frame one after the other, [rows, cols] of each frame in shapes,
-//       parts 2 for complex), controls, grids
+//       matrix_sets [[matrices, offsets, shapes, parts, shared]] (Figure.matrix_sets: the flat
+//       matrices and offsets of every frame one after the other, or one matrix for all frames
+//       when shared; [rows, cols] of each frame in shapes, parts 2 for complex), controls, grids
 const data = points.data;
 // a view of a float64 array, no copy (not subarray: BokehJS's own Float64Array subclass
 // drops the offset and length of a view and returns the whole array); a list is sliced
@@ -25,12 +25,12 @@ const part_of = (a, start, end) => (ArrayBuffer.isView(a)
   ? new Float64Array(a.buffer, a.byteOffset + 8 * start, end - start) : a.slice(start, end));
 function frame_of(set, k) {  // [flat matrix, rows, cols, offset] of frame k (Figure.set_frame)
   if (set.cagd_frames === undefined) {  // cut once, then a frame is a view: no copy
-    const [matrices, offsets, shapes, parts] = set, frames = [];
+    const [matrices, offsets, shapes, parts, shared] = set, frames = [];
     let at = 0, off = 0;
     for (let f = 0; f < shapes.length; f += 2) {
       const rows = shapes[f], cols = shapes[f + 1], n = rows * cols * parts, r = rows * parts;
       frames.push([part_of(matrices, at, at + n), rows, cols, part_of(offsets, off, off + r)]);
-      at += n;
+      if (!shared) at += n;
       off += r;
     }
     set.cagd_frames = frames;
