@@ -614,7 +614,7 @@ def _frame_map_figures():
 
 def test_some_figures_draw_curves_from_their_frames():
     assert {"S2.3-affine", "C3.5-joins", "C4.1-quarter-circle", "C4.3-gc1-circle", "C4.5-arc",
-            "S3-standard-form", "C2.6-approximation"} <= set(_frame_map_figures())
+            "S3-standard-form", "C2.6-approximation", "C2.3-chord"} <= set(_frame_map_figures())
 
 
 @pytest.mark.parametrize("fid", _frame_map_figures())

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 from bokeh.layouts import gridplot
 
-from ... import bernstein, operator, positivity
+from ... import bernstein, curves, operator, positivity
 from .. import parts, style
 from ..figure import Choice, Figure, LinearMap, Slider, register
 
@@ -505,8 +505,12 @@ def chord_figure(x1: float = 0.15, x2: float = 0.8):
         gap = chord - graph
         text = (f"x₁ = {x1:.2f}, x₂ = {x2:.2f}: between them, chord − graph ≥ {round(gap.min(), 12) + 0.0:.4f}, "
                 f"at most {gap.max() + 0.0:.4f}")
+        # the graph between x₁ and x₂ as a Bézier curve of its own (cagd's restriction), from
+        # which the page draws the shaded gap (the curve's points are not sent for every frame)
+        graph_points = np.column_stack([np.linspace(0, 1, len(a)), a])
+        piece = curves.restrict(graph_points, x1, x2) if x1 != x2 else np.tile([x1, f_ends[0]], (len(a), 1))
         return {"ends": {"x": ends, "y": f_ends}, "gap": {"x": x, "graph": graph, "chord": chord},
-                "label": parts.text(text)}
+                "piece": parts.xy(piece), "label": parts.text(text)}
 
     controls = [Slider("x1", "x₁", 0, 1, 0.05, x1), Slider("x2", "x₂", 0, 1, 0.05, x2)]
     fig = Figure("C2.3-chord", compute, controls,
@@ -526,5 +530,10 @@ def chord_figure(x1: float = 0.15, x2: float = 0.8):
     p.line("x", "chord", source=fig.source("gap"), color=style.SECOND, line_width=2, legend_label="chord")
     p.scatter("x", "y", source=fig.source("ends"), color=style.SECOND, size=10)
     style.legend_below(p)
+    basis = bernstein.basis_matrix(len(a) - 1, _CHORD_SAMPLES)
+    fig.draw_from_frames([LinearMap("gap", "x", basis, input="x", from_source="piece"),
+                          LinearMap("gap", "graph", basis, input="y", from_source="piece"),
+                          LinearMap("gap", "chord", np.column_stack([1 - _CHORD_SAMPLES, _CHORD_SAMPLES]),
+                                    input="y", from_source="ends")])
     fig.layout = fig.with_readout("label", p)
     return fig
