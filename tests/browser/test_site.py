@@ -245,9 +245,12 @@ def test_search_finds_pages_from_the_search_box_and_marks_the_words(browser, ser
         box.fill("bernstein")
         box.press("Enter")
         page.wait_for_url("**/search.html?q=bernstein*")
+        # searchtools.js adds the results one at a time (5 ms apart), then writes its summary
+        summary = page.locator("#search-results p.search-summary", has_text="Search finished")
+        summary.wait_for(timeout=15000)
+        found = int(re.search(r"found (\d+) page", summary.inner_text()).group(1))
         results = page.locator("#search-results ul.search li")
-        results.first.wait_for(timeout=15000)
-        assert results.count() >= 5
+        assert results.count() == found >= 5, (results.count(), found)
         titles = page.eval_on_selector_all("#search-results ul.search li a", "els => els.map(e => e.textContent)")
         assert any("Bernstein" in t for t in titles), titles
         results.first.locator("a").first.click()
