@@ -320,6 +320,30 @@ def test_live_sends_only_the_columns_that_changed():
         assert_data_equal(dict(source.data), fig.compute(**{control.name: widget.value})[name])
 
 
+def test_live_sends_the_drag_targets_whole_even_when_the_kernel_holds_the_same_values():
+    """The page's js/drag.js writes the drag maps' targets (a released stop handle redraws them
+    with the matrices the page holds, before the kernel's answer arrives), and that write reaches
+    the kernel after its answer: the kernel's copy can then hold an older state than the page. So
+    the kernel sends every column of those sources on each redraw, even what its copy holds;
+    the dragged points it never sends back unchanged."""
+    fig = REGISTRY["S0.6-hermite"]()
+    box = live.widget(fig)
+    sources, widget = box.cagd_sources, box.cagd_controls["theta0"]
+    older = fig.compute(theta0=widget.value, theta1=box.cagd_controls["theta1"].value)
+    widget.value = widget.value + 5  # the page shows this answer ...
+    targets = {m.target for m in fig.drag.maps}
+    assert {"good", "tangent handles"} <= targets and fig.drag.points not in targets
+    for name in targets:  # ... and the page's older redraw comes back to the kernel's copy
+        sources[name].data = dict(older[name])
+    events = []
+    sources["good"].document.on_change(events.append)
+    widget.value = widget.value - 5  # compute gives what the kernel's copy holds: sent all the same
+    sent = {e.model.name.split("/")[-1]: sorted(e.cols) for e in events if type(e).__name__ == "ColumnDataChangedEvent"}
+    for name in targets:
+        assert sent.get(name) == sorted(older[name]), (name, sent.get(name))
+    assert fig.drag.points not in sent  # the points did not move
+
+
 def test_live_errors_appear_and_go_without_touching_the_box_otherwise():
     """An exception in compute goes to the box under the figure (in a kernel it shows there;
     here it is raised); the next good value clears the box, and later steps leave it alone."""
@@ -877,7 +901,9 @@ def test_stop_handles_sit_on_the_stops_of_their_sliders(fid):
 def test_stop_handles_js_moves_each_slider_to_the_nearest_stop(tmp_path):
     """js/stop_handles.js selects the stop nearest to each handle (as StopHandles.nearest) and
     moves its slider there; while the pointer moves, a handle off its stop is held. Nothing is
-    chosen while the points are dragged (no handle held) or before drag.js has drawn them."""
+    chosen while the points are dragged (no handle held) or before drag.js has drawn them, nor
+    when data arrive that the reader did not move (drag.js, the kernel); a held handle stays under
+    the pointer when they do."""
     import json
 
     from cagd.plot.js import code
@@ -889,6 +915,10 @@ def test_stop_handles_js_moves_each_slider_to_the_nearest_stop(tmp_path):
     points = {"x": [0.2, 1.4], "y": [-0.1, 0.5]}
     dropped = {"x": list(rng.uniform(-0.5, 1.5, 2)), "y": list(rng.uniform(-0.8, 0.8, 2))}
     tracks = [h.track(i, grid) for i in range(2)]
+    z = np.array(points["x"]) + 1j * np.array(points["y"])
+    chosen = [h.nearest(i, grid, points, (dropped["x"][i], dropped["y"][i])) for i in range(2)]
+    others = [tracks[i][0 if k != 0 else len(grid) - 1] @ z for i, k in enumerate(chosen)]  # other stops
+    elsewhere = {"x": [float(o.real) for o in others], "y": [float(o.imag) for o in others]}
     script = f"""
 const points = {{data: {json.dumps(points)}, change: {{emit() {{ emitted += 1; }}}}}};
 const drawn = JSON.stringify([points.data.x, points.data.y]);
@@ -911,13 +941,28 @@ const pending = [sliders[0].value, sliders[1].value, handles.cagd_held, emitted]
 points.cagd_columns = drawn;
 run(false);
 const moving = [sliders[0].value, sliders[1].value, handles.cagd_held, emitted];
+handles.data = {json.dumps(elsewhere)};  // data arrive while handle 0 is held: it stays under the pointer
+run(true);
+const patched = [handles.data.x[0], handles.data.y[0], sliders[0].value, sliders[1].value, emitted];
+handles.data = {json.dumps(dropped)};
 handles.selected.indices = [];  // released: the drag tool clears the selection
 run(true);
-console.log(JSON.stringify([ignored, pending, moving, [sliders[0].value, sliders[1].value, handles.cagd_held, emitted]]));
+const released = [sliders[0].value, sliders[1].value, handles.cagd_held, emitted];
+// new data from elsewhere (drag.js, or the kernel answering an earlier stop): nothing is chosen
+handles.data = {json.dumps(elsewhere)};
+run(true);
+const arrived = [sliders[0].value, sliders[1].value, handles.cagd_held, emitted];
+handles.cagd_moved = true;  // the keyboard panel moved a handle and set the data
+run(true);
+console.log(JSON.stringify([ignored, pending, moving, patched, released, arrived, [sliders[0].value, sliders[1].value, emitted]]));
 """
-    ignored, pending, moving, released = _run_node(tmp_path, script)
+    ignored, pending, moving, patched, released, arrived, keyed = _run_node(tmp_path, script)
     assert ignored[:2] == [grid[0], grid[0]] and ignored[3] == 0
     assert pending[:2] == [grid[0], grid[0]] and pending[3] == 0
     expected = [grid[h.nearest(i, grid, points, (dropped["x"][i], dropped["y"][i]))] for i in range(2)]
     assert moving[:2] == expected and moving[2] is True and moving[3] == 0
+    assert patched == [dropped["x"][0], dropped["y"][0], *expected, 0]
     assert released[:2] == expected and released[2] is False and released[3] == 1  # redrawn onto the stops
+    assert arrived == released  # data the reader did not move choose no stop
+    assert keyed[:2] == [grid[h.nearest(i, grid, points, (elsewhere["x"][i], elsewhere["y"][i]))] for i in range(2)]
+    assert keyed[:2] != expected and keyed[2] == released[3]  # on their stops: no redraw

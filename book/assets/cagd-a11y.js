@@ -79,6 +79,7 @@
       data[xs] = Array.from(data[xs]); data[ys] = Array.from(data[ys]);
       data[xs][index] = x0 + k * dx * width;
       data[ys][index] = y0 + k * dy * height;
+      source.cagd_moved = true;  // moved by the reader (js/stop_handles.js acts only then)
       source.data = data;  // "change" and "data": what a drag and its release signal
       await settled();  // (the callbacks that snap a point run after this one returns)
       if (source.data[xs][index] !== x0 || source.data[ys][index] !== y0) return true;

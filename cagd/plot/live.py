@@ -38,11 +38,12 @@ def widget(fig: Figure):
     def frame_values() -> dict:
         return {c.name: controls[c.name].value for c in fig.frame_controls}
 
-    drag, hidden = None, {}
+    drag, hidden, written = None, {}, set()
     if fig.drag is not None:
         drag = callbacks.drag(fig, models, [], [], fig.matrix_sets(frame_values()))
         if fig.drag.stop_handles is not None:
             hidden = _follow_stop_handles(fig, models, controls)
+        written = _written_in_the_page(fig)
     elif fig.column_sliders:
         raise ValueError(f"figure {fig.id!r}: a ColumnSlider needs draggable() points")
 
@@ -62,7 +63,7 @@ def widget(fig: Figure):
             values.update(fig.drag_values(points.data))
         data = fig.compute(**values)
         for name, src in sources.items():
-            _send_changes(src, data[name])
+            _send_changes(src, data[name], whole=name in written)
 
     showing = []  # whether an error is shown under the figure
 
@@ -92,13 +93,25 @@ def widget(fig: Figure):
 
 
 
-def _send_changes(src, new: dict) -> None:
+def _written_in_the_page(fig: Figure) -> set[str]:
+    """The sources the page's js/drag.js draws from the dragged points (every drag map's target).
+    The kernel's copy of them can lag behind the page: a stop handle let go redraws them with the
+    matrices the page holds before the kernel's answer for the new stop arrives, and that change
+    reaches the kernel later. Comparing with the copy could then skip what the page needs, so they
+    are always sent whole. (The points themselves are the page's: the kernel never sends them
+    back unchanged, which would pull a point back while it is being dragged.)"""
+    return {m.target for m in fig.drag.maps} - {fig.drag.points}
+
+
+def _send_changes(src, new: dict, whole: bool = False) -> None:
     """Give the Bokeh source ``src`` the columns ``new``, sending only the columns that changed
     (a curve's x stays while its y moves): Bokeh sends each changed column to the page, and
     fewer columns are fewer comm messages. All columns at once when the columns or a length
-    change, so the page never sees columns of different lengths."""
+    change, so the page never sees columns of different lengths. ``whole``: send every column
+    even if the kernel's copy holds the same values (``data.update`` sends what it is given;
+    assigning ``data`` sends nothing when the values match)."""
     old = src.data
-    changed = {c: v for c, v in new.items() if c not in old or not same_values(old[c], v)}
+    changed = dict(new) if whole else {c: v for c, v in new.items() if c not in old or not same_values(old[c], v)}
     if not changed:
         return
     if set(old) != set(new) or any(len(old[c]) != len(v) for c, v in changed.items()):

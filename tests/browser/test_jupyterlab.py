@@ -1058,7 +1058,8 @@ def test_live_ph_figures_in_jupyterlab():
         readout = _figure_slider(page, remaining, PH_HERMITE_FIGURE, "angle of r′(0)").locator(".widget-readout")
         page.evaluate(_SCROLL_TO_PLOT_JS, plot)
         _drag_with_mouse(page, _settled_point_xy(page, plot, handles_name, 0), 1, 1)
-        wait("the kernel moves the angle slider of r'(0)", "(el) => Math.abs(parseFloat(el.textContent) - 50) > 1e-9",
+        wait("the kernel moves the angle slider of r'(0)",
+             "(el) => Math.abs(parseFloat(el.textContent.replace('\u2212', '-')) - 50) > 1e-9",
              30, arg=readout.element_handle())
         # (while the handle moved, the kernel may have been sent several angles: wait until the
         # page shows what the kernel computed for its last one)

@@ -10,12 +10,33 @@
 //       coefficients, row-major), snap
 // Only the reader moves a handle to another stop. A drag of the points signals "change" (and,
 // released, "data") on the handles too, before js/drag.js has put them where the new points
-// place them: then nothing is chosen here.
+// place them: then nothing is chosen here. Nor when new data arrive from elsewhere (drag.js
+// redrawing, or in JupyterLab the kernel's answer): a release counts only after the reader held
+// a handle (cagd_moved, set while the drag tool holds one, or by the keyboard panel's move).
+// Otherwise an answer for an earlier stop, arriving after the reader moved on, would choose
+// that stop again, and the kernel and the page would chase each other's stops.
 const columns = JSON.stringify(Object.keys(points.data).map(c => Array.from(points.data[c])));
 if (points.cagd_columns !== undefined && points.cagd_columns !== columns) return;  // drag.js is yet to run
-if (!snap && handles.selected.indices.length === 0) return;  // not held by the drag tool
-const px = points.data.x, py = points.data.y, n = px.length;
+const held = handles.selected.indices;
 const hx = handles.data.x, hy = handles.data.y;
+if (snap && held.length > 0) {
+  // new data while the reader holds a handle (the kernel's answer for a stop passed on the way):
+  // the held handle stays under the pointer (the "change" that follows chooses from there)
+  for (const i of held) {
+    const at = handles.cagd_pointer && handles.cagd_pointer[i];
+    if (at) { hx[i] = at[0]; hy[i] = at[1]; }
+  }
+  return;
+}
+if (!snap) {
+  if (held.length === 0) return;  // not held by the drag tool
+  handles.cagd_moved = true;
+  handles.cagd_pointer = Object.fromEntries(held.map(i => [i, [hx[i], hy[i]]]));
+} else {
+  if (!handles.cagd_moved) return;
+  handles.cagd_moved = false;
+}
+const px = points.data.x, py = points.data.y, n = px.length;
 const chosen = [];
 let off = false;
 for (let i = 0; i < sliders.length; i++) {
