@@ -255,16 +255,17 @@ def spline_figure(rho: float = 1.0):
         head = splines.cr_next_points(SPLINE_FIRST, 1.0, rho, r)
         q = np.vstack([head, SPLINE_FREE[r:]])
         knots = [0.0, 1.0, 1.0 + rho]
-        u = np.linspace(0.0, knots[-1], 121)  # two cubic pieces: 60 chords each draw them smoothly
-        values = splines.evaluate_spline([SPLINE_FIRST, q], knots, u)
-        # x'(u) and x''(u): the chain rule brings the factors 1/Δu of the C^r conditions
-        d1 = [curves.evaluate(curves.derivative(s, 1), T) / du for s, du in ((SPLINE_FIRST, 1.0), (q, rho))]
-        d2 = [curves.evaluate(curves.derivative(s, 2), T) / du**2 for s, du in ((SPLINE_FIRST, 1.0), (q, rho))]
         report = splines.parametric_continuity([SPLINE_FIRST, q], knots, 3)
-        return {"q": parts.xy(q), "spline": parts.xy(values),
-                "d1": {"x": np.concatenate([T, 1 + rho * T]), "y": np.concatenate([d1[0][:, 0], d1[1][:, 0]])},
-                "d2": {"x": np.concatenate([T, 1 + rho * T]), "y": np.concatenate([d2[0][:, 0], d2[1][:, 0]])},
-                "label": {"text": [f"Δu₁ : Δu₀ = {rho:g}; the spline is C{report.orders[0]} at the knot"]}}
+        out = {"q": parts.xy(q), "q curve": parts.curve(q),
+               "label": {"text": [f"Δu₁ : Δu₀ = {rho:g}; the spline is C{report.orders[0]} at the knot"]}}
+        # x'(u) and x''(u) on the second segment [1, 1 + Δu₁]: the chain rule brings the factors
+        # 1/Δu of the C^r conditions. They are polynomials of degree 2 and 1 in the local t, with
+        # Bernstein coefficients over the points u = 1 + Δu₁ i/k: the page draws them from these.
+        for k, name in ((1, "d1"), (2, "d2")):
+            coefficients = curves.derivative(q, k)[:, 0] / rho**k
+            out[f"{name} points"] = {"x": 1 + rho * np.linspace(0, 1, 4 - k), "y": coefficients}
+            out[name] = parts.graph(coefficients) | {"x": 1 + rho * T}
+        return out
 
     controls = [Choice("r", "continuity", ["C0", "C1", "C2", "C3"], "C2"),
                 Slider("rho", "Δu₁ : Δu₀", 0.25, 3, 0.25, rho)]
@@ -279,12 +280,19 @@ def spline_figure(rho: float = 1.0):
     p = parts.xy_plot("spline of two cubics", (-0.3, 4.5), (-2.5, 2.0))
     parts.derived_polygon(p, parts.xy(SPLINE_FIRST), style.CURVE, dash="dashed")
     parts.derived_polygon(p, fig.source("q"), style.PALETTE["orange"], dash="dashed")
-    p.line("x", "y", source=fig.source("spline"), color=style.POLYGON, line_width=style.CURVE_WIDTH)
+    first = parts.curve(SPLINE_FIRST)  # the first segment, on [0, 1], does not move
+    p.line(first["x"], first["y"], color=style.POLYGON, line_width=style.CURVE_WIDTH)
+    p.line("x", "y", source=fig.source("q curve"), color=style.POLYGON, line_width=style.CURVE_WIDTH)
     d = style.new_plot("x′(u) and x″(u)", x_range=(-0.1, 4.1), y_range=(-12, 12), x_label="u", y_label="")
-    d.line("x", "y", source=fig.source("d1"), color=style.PALETTE["green"], line_width=2, legend_label="x′(u)")
-    d.line("x", "y", source=fig.source("d2"), color=style.PALETTE["purple"], line_width=2, legend_label="x″(u)")
+    for k, name, color, label in ((1, "d1", style.PALETTE["green"], "x′(u)"), (2, "d2", style.PALETTE["purple"], "x″(u)")):
+        d.line(T, curves.evaluate(curves.derivative(SPLINE_FIRST, k), T)[:, 0], color=color, line_width=2)
+        d.line("x", "y", source=fig.source(name), color=color, line_width=2, legend_label=label)
     parts.guide(d, 1, "height", dash="dotted")
     d.legend.location = "bottom_left"
+    # the page draws the second segment and its derivatives from each frame's control points
+    fig.draw_from_frames([*parts.xy_maps("q curve", bernstein.basis_matrix(3, T), from_source="q"),
+                          *parts.xy_maps("d1", bernstein.basis_matrix(2, T), from_source="d1 points"),
+                          *parts.xy_maps("d2", bernstein.basis_matrix(1, T), from_source="d2 points")])
     fig.layout = fig.with_readout("label", style.side_by_side(p, d))
     return fig
 
