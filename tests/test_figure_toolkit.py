@@ -344,6 +344,28 @@ def test_live_sends_the_drag_targets_whole_even_when_the_kernel_holds_the_same_v
     assert fig.drag.points not in sent  # the points did not move
 
 
+def test_live_sends_each_redraw_as_one_bokeh_patch():
+    """BokehModel sends every change as its own PATCH-DOC (3 comm messages, plus 2 per array):
+    live.py sends one redraw's changes as one patch with the arrays inline, 3 messages, one
+    event per source that changed."""
+    import json
+
+    from cagd.plot.figure import same_data
+
+    fig = REGISTRY["C2.E1-convexity"]()
+    box = live.widget(fig)
+    model = [c for c in box.children if hasattr(c, "_model")][0]
+    sent = []
+    model.send = lambda content, buffers=None: sent.append((content, buffers))
+    control = next(iter(box.cagd_controls.values()))
+    before = {name: dict(src.data) for name, src in box.cagd_sources.items()}
+    control.value = control.value + control.step
+    assert len(sent) == 3 and all(b is None for _, b in sent)  # header, metadata, content
+    events = json.loads(sent[2][0]["payload"])["events"]
+    changed = {src.id for name, src in box.cagd_sources.items() if not same_data(before[name], src.data)}
+    assert len(changed) >= 4 and {e["model"]["id"] for e in events} == changed
+
+
 def test_live_errors_appear_and_go_without_touching_the_box_otherwise():
     """An exception in compute goes to the box under the figure (in a kernel it shows there;
     here it is raised); the next good value clears the box, and later steps leave it alone."""
@@ -817,6 +839,55 @@ def _run_node(tmp_path, script: str):
     path = tmp_path / "script.js"
     path.write_text(script)
     return json.loads(subprocess.run([node, str(path)], capture_output=True, text=True, check=True).stdout)
+
+
+@pytest.mark.parametrize("fid", ["C2.E1-convexity", "S2.4-two-cubics", "S0.6-hermite", "C5.3-cubic-patch", "C4.4-weights"])
+def test_static_callbacks_call_the_pages_library_and_live_ones_carry_their_code(fid):
+    """The static page's callbacks carry a call of js.LIBRARY (loaded once per page), not their
+    bodies; rendering static changes neither the figure's own models nor what JupyterLab gets,
+    whose callbacks carry their code (there is no page library in JupyterLab)."""
+    from bokeh.models import CustomJS
+
+    from cagd.plot import js
+
+    fig = REGISTRY[fid]()
+
+    def codes(models):
+        return sorted(m.code for m in models if isinstance(m, CustomJS))
+
+    own = codes(fig.layout.references())
+    page = static.html(fig)
+    calls = re.findall(r"return cagdjs\.([a-z_0-9]+)\(\{[a-z_, ]+\}, cb_obj, cb_data, cb_context\);", page)
+    assert calls, "no callback calls the library"
+    for name in js.NAMES:  # no body is in the page
+        assert js.code(name)[-200:].replace("\n", "\\n") not in page.replace("\\\\", "\\")
+    assert "function frame_index" not in page and "Float64Array" not in page
+    assert codes(fig.layout.references()) == own
+    box = live.widget(fig)
+    layout = [c for c in box.children if hasattr(c, "_model")][0]._model
+    shown = codes(layout.references())
+    assert shown and all(c in {js.code(n) for n in js.NAMES} for c in shown)
+
+
+def test_the_library_runs_a_callback_as_bokeh_runs_its_code(tmp_path):
+    """cagdjs.<name>(args, cb_obj, ...) runs the body of js/<name>.js with the args as variables
+    (as Bokeh's CustomJS does); there is one function per callback."""
+    from cagd.plot import js
+
+    script = f"""
+const window = globalThis;
+{js.library()}
+const points = {{data: {{x: [1, 2, 3], w: [1, 1, 1]}}}};
+const slider = {{value: 2.5}};
+cagdjs.column_slider({{points, slider, column: "w", index: 1}}, slider, {{}}, {{}});
+const div = {{text: ""}};
+cagdjs.readout({{div, source: {{data: {{text: ["a < b & c"]}}}}}}, null, {{}}, {{}});
+console.log(JSON.stringify([points.data.w, points.data.x, div.text, Object.keys(cagdjs).sort()]));
+"""
+    w, x, text, names = _run_node(tmp_path, script)
+    assert w == [1, 2.5, 1] and x == [1, 2, 3]
+    assert text == "a &lt; b &amp; c"
+    assert names == list(js.NAMES)
 
 
 def test_drag_js_applies_complex_maps_and_draws_from_the_targets_of_earlier_maps(tmp_path):

@@ -21,12 +21,16 @@
   ``search.html`` (which loads them itself) keeps them.
 * A page without a sphinx-design component (none has one today) does not load its stylesheet
   (55 kB) and tab script.
+* The figures' callbacks (cagd/plot/js/*.js) are written once to ``_static/cagd-figures-<hash>.js``,
+  loaded by every figure page after BokehJS; each figure's CustomJS only calls it.
 * Accessibility: a figure page also loads ``cagd-a11y.js`` (names the sliders for screen
   readers), and the bibliography's entries get the ARIA role their list needs.
 """
 
 from __future__ import annotations
 
+import functools
+import hashlib
 import os
 import re
 import shutil
@@ -34,12 +38,22 @@ from pathlib import Path
 
 import bokeh
 
+from cagd.plot import js
+
 BOKEH_BUNDLES = ["bokeh", "bokeh-widgets"]  # no gl, tables, mathjax or api bundles: unused
 
 
 def _bokeh_files():
     js = Path(bokeh.__file__).parent / "server" / "static" / "js"
     return [(js / f"{name}.min.js", f"bokeh/{name}-{bokeh.__version__}.min.js") for name in BOKEH_BUNDLES]
+
+
+@functools.cache
+def _library_file() -> str:
+    """js.LIBRARY named after its content: a browser that cached the book's previous version
+    cannot pair it with a new page's calls."""
+    digest = hashlib.sha256(js.library().encode()).hexdigest()[:10]
+    return js.LIBRARY.replace(".js", f"-{digest}.js")
 
 
 def _mathjax_dir() -> Path:
@@ -59,6 +73,7 @@ def _copy_assets(app, exception):
     for source, target in _bokeh_files():
         (static / target).parent.mkdir(parents=True, exist_ok=True)
         shutil.copyfile(source, static / target)
+    (static / _library_file()).write_text(js.library(), encoding="utf-8")  # the figures' callbacks
     target = static / "mathjax"
     if not target.exists():
         shutil.copytree(_mathjax_dir(), target)
@@ -234,6 +249,7 @@ def _add_bokeh_to_figure_pages(app, pagename, templatename, context, doctree):
     if "cagd-figure" in context.get("body", ""):
         for _, target in _bokeh_files():
             app.add_js_file(target, priority=300)
+        app.add_js_file(_library_file(), priority=305)  # every figure's CustomJS calls it (cagd.plot.js)
         app.add_js_file("cagd-a11y.js", priority=310)
         app.add_js_file("cagd-offscreen.js", priority=310)  # redraw speed, book/assets/cagd.css
 

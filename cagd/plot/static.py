@@ -22,7 +22,7 @@ from bokeh.settings import settings
 from . import callbacks
 from .figure import Figure, same_values
 from .fresh import FreshModels
-from .js import code
+from .js import code, shared_call
 
 __all__ = ["html", "changing_columns", "pack_frames", "pack_column", "unpack_column", "pack_ragged", "unpack_ragged"]
 
@@ -62,14 +62,30 @@ def html(fig: Figure) -> str:
     if widgets:
         parts.insert(0, row(*widgets.values(), sizing_mode="stretch_width",
                             stylesheets=[":host { flex-wrap: wrap; column-gap: 24px; }"]))
+    layout = column(*parts, sizing_mode="stretch_width")
+    _call_the_library(layout)
     # BokehJS's arrays go into the page gzip-compressed (at level 2 by default; level 9 makes
     # the figures of a chapter 2-4 % lighter, at no cost in the browser)
+    before = settings.compression_level() if settings.compression_level.is_set else None
     settings.compression_level.set_value(9)
     try:
-        script, div = components(column(*parts, sizing_mode="stretch_width"))
+        script, div = components(layout)
     finally:
-        settings.compression_level.unset_value()
+        if before is None:
+            settings.compression_level.unset_value()
+        else:  # a level the user had set stays
+            settings.compression_level.set_value(before)
     return figure_element(fig, div + script)
+
+
+def _call_the_library(layout) -> None:
+    """Each callback of the figure calls the page's copy of its code (js.LIBRARY, loaded once by
+    the book) instead of carrying it: 110 kB less on a chapter of 22 figures."""
+    for model in layout.references():
+        if isinstance(model, CustomJS):
+            call = shared_call(model.code, model.args.keys())
+            if call is not None:
+                model.code = call
 
 
 def _frames_callback(fig: Figure, models: FreshModels, widgets: list, grids: list, names: list) -> CustomJS:

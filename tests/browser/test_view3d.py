@@ -21,7 +21,7 @@ import bokeh
 import numpy as np
 import pytest
 
-from cagd.plot import static, view3d
+from cagd.plot import js, static, view3d
 from figure_data import frame_tolerances
 
 pytestmark = pytest.mark.browser
@@ -69,11 +69,13 @@ window.view3dHandle = (name) => {
 
 
 def write_page(directory: Path, figures, title: str = "view3d") -> Path:
-    """A standalone page of ``figures`` (static HTML) with BokehJS copied next to it."""
-    js = Path(bokeh.__file__).parent / "server" / "static" / "js"
+    """A standalone page of ``figures`` (static HTML) with BokehJS and the figures' callbacks
+    (js.LIBRARY, as the book loads them) next to it."""
+    bundles = Path(bokeh.__file__).parent / "server" / "static" / "js"
     for name in BUNDLES:
-        shutil.copyfile(js / f"{name}.min.js", directory / f"{name}.min.js")
-    scripts = "".join(f'<script src="{name}.min.js"></script>' for name in BUNDLES)
+        shutil.copyfile(bundles / f"{name}.min.js", directory / f"{name}.min.js")
+    (directory / js.LIBRARY).write_text(js.library(), encoding="utf-8")
+    scripts = "".join(f'<script src="{src}"></script>' for src in [*(f"{name}.min.js" for name in BUNDLES), js.LIBRARY])
     body = "".join(static.html(fig) for fig in figures)
     page = directory / "index.html"
     page.write_text(f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{title}</title><link rel="icon" href="data:,">'
