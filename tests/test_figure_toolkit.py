@@ -869,6 +869,22 @@ def test_static_callbacks_call_the_pages_library_and_live_ones_carry_their_code(
     assert shown and all(c in {js.code(n) for n in js.NAMES} for c in shown)
 
 
+def test_static_html_leaves_bokehs_compression_level_as_it_found_it():
+    """The static renderer compresses its arrays at level 9, then restores the level: one a user
+    had set stays, an unset one is unset again."""
+    from bokeh.settings import settings
+
+    fig = REGISTRY["C2.E1-convexity"]()
+    static.html(fig)
+    assert not settings.compression_level.is_set
+    settings.compression_level.set_value(5)
+    try:
+        static.html(fig)
+        assert settings.compression_level() == 5
+    finally:
+        settings.compression_level.unset_value()
+
+
 def test_the_library_runs_a_callback_as_bokeh_runs_its_code(tmp_path):
     """cagdjs.<name>(args, cb_obj, ...) runs the body of js/<name>.js with the args as variables
     (as Bokeh's CustomJS does); there is one function per callback."""
