@@ -96,59 +96,6 @@ _live_speed_hook()
 del _live_speed_hook
 """
 
-# --batch (an experiment, in the kernel's copy only; cagd is not changed): each redraw sends ONE
-# Bokeh PATCH-DOC with every changed source and its arrays inline (no binary buffers), i.e. three
-# comm messages (header, metadata, content) instead of 3 + 2 per array for every changed source.
-_KERNEL_BATCH = r"""
-def _live_speed_batch():
-    from bokeh.core.serialization import Serializer
-    from bokeh.protocol.messages.patch_doc import PatchJson, patch_doc
-    from ipywidgets.widgets import widget
-    for w in list(widget._instances.values()):
-        fig = getattr(w, "cagd_figure", None)
-        if fig is None or getattr(w, "_live_speed_batched", False):
-            continue
-        w._live_speed_batched = True
-        model = [c for c in w.children if hasattr(c, "_document_patched")][0]
-        pending = []
-        original = model._document_patched
-        def patched(event, _pending=pending, _original=original, _model=model):
-            if event.setter is _model:
-                return
-            if _model._live_speed_batching:
-                _pending.append(event)
-            else:
-                _original(event)
-        model._live_speed_batching = False
-        model._document_patched = patched
-        def flush(_model=model, _pending=pending):
-            if not _pending:
-                return
-            events, _pending[:] = list(_pending), []
-            doc = events[0].document
-            serializer = Serializer(references=doc.models.synced_references, deferred=False)
-            content = PatchJson(events=serializer.encode(events))
-            doc.models.flush_synced(lambda m: not serializer.has_ref(m))
-            msg = patch_doc(patch_doc.create_header(), {}, content)
-            for part in (msg.header_json, msg.metadata_json, msg.content_json):
-                _model.send({"msg": "patch", "payload": part})
-        for ctl in w.cagd_controls.values():
-            handlers = ctl._trait_notifiers.get("value", {}).get("change", [])
-            for i, h in enumerate(handlers):
-                if getattr(h, "__name__", "") != "redraw":
-                    continue
-                def batched(change, _h=h, _model=model, _flush=flush):
-                    _model._live_speed_batching = True
-                    try:
-                        return _h(change)
-                    finally:
-                        _model._live_speed_batching = False
-                        _flush()
-                batched.__name__ = "redraw"
-                handlers[i] = batched
-_live_speed_batch()
-del _live_speed_batch
-"""
 
 _KERNEL_LOG = r"""
 import json as _j
@@ -453,8 +400,6 @@ def main(argv=None) -> int:
     parser.add_argument("--presses", type=int, default=PRESSES, help=f"timed presses per slider (default {PRESSES})")
     parser.add_argument("--breakdown", nargs="*", default=None,
                         help="print the median timeline of these figures (no ids: of every figure)")
-    parser.add_argument("--batch", action="store_true",
-                        help="experiment: in the kernel's copy only, send each redraw as one Bokeh patch, arrays inline")
     parser.add_argument("--json", type=Path, help="write every press's timeline to this file")
     args = parser.parse_args(argv)
     from playwright.sync_api import sync_playwright
@@ -475,8 +420,6 @@ def main(argv=None) -> int:
                 t0 = time.monotonic()
                 print(f"[{time.monotonic() - started:5.0f} s] {name}: opening and running all cells ...", flush=True)
                 open_chapter(page, name)
-                if args.batch:
-                    kernel_run(page, _KERNEL_BATCH)  # before the timing wrappers: they time the whole redraw
                 figures = json.loads(kernel_run(page, _KERNEL_HOOK))
                 print(f"[{time.monotonic() - started:5.0f} s] {name}: {len(figures)} live figures "
                       f"(ran in {time.monotonic() - t0:.0f} s)", flush=True)

@@ -338,7 +338,9 @@ def test_live_sends_the_drag_targets_whole_even_when_the_kernel_holds_the_same_v
     events = []
     sources["good"].document.on_change(events.append)
     widget.value = widget.value - 5  # compute gives what the kernel's copy holds: sent all the same
-    sent = {e.model.name.split("/")[-1]: sorted(e.cols) for e in events if type(e).__name__ == "ColumnDataChangedEvent"}
+    figure_sources = set(sources.values())  # (not the drag's matrices, which the kernel refills)
+    sent = {e.model.name.split("/")[-1]: sorted(e.cols) for e in events
+            if type(e).__name__ == "ColumnDataChangedEvent" and e.model in figure_sources}
     for name in targets:
         assert sent.get(name) == sorted(older[name]), (name, sent.get(name))
     assert fig.drag.points not in sent  # the points did not move
@@ -427,14 +429,19 @@ def _drag_callback(box, fig):
 
 def test_live_drag_uses_the_matrices_of_the_current_control_values():
     """In JupyterLab a drag runs the page's own JavaScript; the matrices it multiplies are those
-    of the current t, sent again by Python whenever t moves (any t, not only the page's grid)."""
+    of the current t, sent again by Python whenever t moves (any t, not only the page's grid),
+    in a source of their own: a new value of the callback's args (which hold models) made Bokeh
+    walk the whole document on every redraw."""
     fig = REGISTRY["C3.T3.1-de-casteljau"]()
     box = live.widget(fig)
     callback = _drag_callback(box, fig)
     assert callback.args["controls"] == [] and callback.args["grids"] == []
+    holder = callback.args["matrix_sets"]
+    args_before = callback.args
     box.cagd_controls["t"].value = 0.4137  # off the static grid
     expected, _ = fig.matrix_sets({"t": 0.4137})
-    got = callback.args["matrix_sets"]
+    assert callback.args is args_before and callback.args["matrix_sets"] is holder  # only its data
+    (got,) = holder.data["sets"]
     assert len(got) == len(expected)
     for got_set, expected_set in zip(got, expected):
         assert len(got_set[2]) == len(expected_set[2]) == 2  # one frame (rows, cols): the current t

@@ -12,6 +12,8 @@ moves a hidden Bokeh slider that the kernel follows with the ipywidget slider.
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import html
 
 from . import callbacks
@@ -28,7 +30,7 @@ def widget(fig: Figure):
     name -> the Bokeh source shown) and ``cagd_figure`` for tests and curious readers.
     """
     import ipywidgets as widgets
-    from jupyter_bokeh import BokehModel
+    from bokeh.models import ColumnDataSource
 
     models = FreshModels(fig)
     sources = models.sources
@@ -41,6 +43,11 @@ def widget(fig: Figure):
     drag, hidden, written = None, {}, set()
     if fig.drag is not None:
         drag = callbacks.drag(fig, models, [], [], fig.matrix_sets(frame_values()))
+        # The matrices of the current control values, in a source the kernel refills: a new
+        # value of the callback's args (which hold models) made Bokeh walk the whole document
+        # again on every redraw, 20-50 ms of a drag figure's redraw in the kernel
+        matrices = ColumnDataSource(data={"sets": [drag.args["matrix_sets"]]}, name=f"{fig.id}/drag matrices")
+        drag.args = dict(drag.args, matrix_sets=matrices)
         if fig.drag.stop_handles is not None:
             hidden = _follow_stop_handles(fig, models, controls)
         written = _written_in_the_page(fig)
@@ -57,7 +64,7 @@ def widget(fig: Figure):
                     entries[c.index] = controls[c.name].value
                     points.data = dict(points.data, **{c.column: entries})
             if fig.frame_controls:  # the drag's matrices for the new control values
-                drag.args = dict(drag.args, matrix_sets=fig.matrix_sets(values)[0])
+                matrices.data = {"sets": [fig.matrix_sets(values)[0]]}
             for name, slider in hidden.items():  # what the stop handles compare with
                 slider.value = controls[name].value
             values.update(fig.drag_values(points.data))
@@ -67,11 +74,14 @@ def widget(fig: Figure):
 
     showing = []  # whether an error is shown under the figure
 
+    shown = _batched_bokeh_model()(models.layout)
+
     def redraw(_change=None):
         # The error box is touched only when an error comes or goes: entering it, and clearing
         # it, are messages to the page on every step (speed in JupyterLab, benchmarks/live_speed.py)
         try:
-            recompute()
+            with shown.one_patch():
+                recompute()
         except Exception:
             errors.clear_output()
             showing[:] = [True]
@@ -85,12 +95,55 @@ def widget(fig: Figure):
     for w in controls.values():
         w.observe(redraw, names="value")
     caption = widgets.HTML(f"<p><b>{html.escape(fig.id)}</b> {html.escape(fig.caption)}</p>")
-    box = widgets.VBox([*controls.values(), BokehModel(models.layout), errors, caption])
+    box = widgets.VBox([*controls.values(), shown, errors, caption])
     box.cagd_controls = controls
     box.cagd_sources = sources
     box.cagd_figure = fig
     return box
 
+
+
+@functools.cache
+def _batched_bokeh_model():
+    """jupyter_bokeh's BokehModel, sending all the changes of one redraw as one Bokeh patch.
+
+    BokehModel sends each change of the document as its own PATCH-DOC, in 3 comm messages plus 2
+    per array: a redraw that moves five curves was 20-30 messages, most of a JupyterLab
+    redraw's time (benchmarks/live_speed.py). Inside ``one_patch()`` the changes are collected
+    and sent on leaving it as one PATCH-DOC, arrays inline: 3 messages."""
+    from bokeh.core.serialization import Serializer
+    from bokeh.protocol.messages.patch_doc import PatchJson, patch_doc
+    from jupyter_bokeh import BokehModel
+
+    class BatchedBokehModel(BokehModel):
+        _cagd_pending = None  # the changes of the redraw under way, or None
+
+        def _document_patched(self, event) -> None:
+            if self._cagd_pending is not None and event.setter is not self:
+                self._cagd_pending.append(event)
+            else:
+                super()._document_patched(event)
+
+        @contextlib.contextmanager
+        def one_patch(self):
+            self._cagd_pending = []
+            try:
+                yield
+            finally:
+                events, self._cagd_pending = self._cagd_pending, None
+                if events:
+                    self._send_patch(events)
+
+        def _send_patch(self, events) -> None:
+            doc = events[0].document  # as patch_doc.create, but with the arrays in the JSON
+            serializer = Serializer(references=doc.models.synced_references, deferred=False)
+            content = PatchJson(events=serializer.encode(events))
+            doc.models.flush_synced(lambda m: not serializer.has_ref(m))
+            msg = patch_doc(patch_doc.create_header(), {}, content)
+            for part in (msg.header_json, msg.metadata_json, msg.content_json):
+                self.send({"msg": "patch", "payload": part})
+
+    return BatchedBokehModel
 
 
 def _written_in_the_page(fig: Figure) -> set[str]:

@@ -17,8 +17,12 @@
 //       maps [[target, column, set, input, weights, products, part, source]],
 //       matrix_sets [[matrices, offsets, shapes, parts, shared]] (Figure.matrix_sets: the flat
 //       matrices and offsets of every frame one after the other, or one matrix for all frames
-//       when shared; [rows, cols] of each frame in shapes, parts 2 for complex), controls, grids
+//       when shared; [rows, cols] of each frame in shapes, parts 2 for complex), or in JupyterLab
+//       a source holding them (column "sets", one row), which the kernel replaces when a
+//       control moves; controls, grids
 const data = points.data;
+const held = Array.isArray(matrix_sets) ? null : matrix_sets.data;
+const sets = held === null ? matrix_sets : (held instanceof Map ? held.get("sets") : held.sets)[0];
 // a view of a float64 array, no copy (not subarray: BokehJS's own Float64Array subclass
 // drops the offset and length of a view and returns the whole array); a list is sliced
 const part_of = (a, start, end) => (ArrayBuffer.isView(a)
@@ -68,7 +72,7 @@ function products_of(kind, re, im) {
 }
 for (const [target, column, set, input, weights, products, part, source] of maps) {
   if (target.cagd_held) continue;
-  const [matrix, rows, cols, offset] = frame_of(matrix_sets[set], k);
+  const [matrix, rows, cols, offset] = frame_of(sets[set], k);
   const from = source ? (updates.has(source) ? updates.get(source) : source.data) : data;
   const out = new Float64Array(rows);
   if (part) {  // complex: column = part of (M z + offset)
