@@ -102,7 +102,6 @@ def widget(fig: Figure):
     return box
 
 
-
 @functools.cache
 def _batched_bokeh_model():
     """jupyter_bokeh's BokehModel, sending all the changes of one redraw as one Bokeh patch.
@@ -158,8 +157,8 @@ def _written_in_the_page(fig: Figure) -> set[str]:
 
 def _send_changes(src, new: dict, whole: bool = False) -> None:
     """Give the Bokeh source ``src`` the columns ``new``, sending only the columns that changed
-    (a curve's x stays while its y moves): Bokeh sends each changed column to the page, and
-    fewer columns are fewer comm messages. All columns at once when the columns or a length
+    (a curve's x stays while its y moves): less for Bokeh to encode and the page to decode and
+    redraw. All columns at once when the columns or a length
     change, so the page never sees columns of different lengths. ``whole``: send every column
     even if the kernel's copy holds the same values (``data.update`` sends what it is given;
     assigning ``data`` sends nothing when the values match)."""
