@@ -853,6 +853,9 @@ def test_static_callbacks_call_the_pages_library_and_live_ones_carry_their_code(
     """The static page's callbacks carry a call of js.LIBRARY (loaded once per page), not their
     bodies; rendering static changes neither the figure's own models nor what JupyterLab gets,
     whose callbacks carry their code (there is no page library in JupyterLab)."""
+    import ast
+    import json
+
     from bokeh.models import CustomJS
 
     from cagd.plot import js
@@ -864,11 +867,25 @@ def test_static_callbacks_call_the_pages_library_and_live_ones_carry_their_code(
 
     own = codes(fig.layout.references())
     page = static.html(fig)
-    calls = re.findall(r"return cagdjs\.([a-z_0-9]+)\(\{[a-z_, ]+\}, cb_obj, cb_data, cb_context\);", page)
-    assert calls, "no callback calls the library"
-    for name in js.NAMES:  # no body is in the page
-        assert js.code(name)[-200:].replace("\n", "\\n") not in page.replace("\\\\", "\\")
-    assert "function frame_index" not in page and "Float64Array" not in page
+    # every CustomJS of the page's Bokeh document (a JS string literal of JSON) is a call
+    literal = page[page.index("const docs_json = '") + len("const docs_json = '"):]
+    docs = json.loads(ast.literal_eval("'" + literal[:literal.index("';")] + "'"))
+    found = []
+
+    def walk(value):
+        if isinstance(value, dict):
+            if value.get("name") == "CustomJS":
+                found.append(value["attributes"]["code"])
+            for v in value.values():
+                walk(v)
+        elif isinstance(value, list):
+            for v in value:
+                walk(v)
+
+    walk(docs)
+    call = re.compile(r"return cagdjs\.([a-z_0-9]+)\(\{[a-z_, ]+\}, cb_obj, cb_data, cb_context\);")
+    assert found and all(call.fullmatch(c) and call.fullmatch(c).group(1) in js.NAMES for c in found), found
+    assert "function frame_index" not in page
     assert codes(fig.layout.references()) == own
     box = live.widget(fig)
     layout = [c for c in box.children if hasattr(c, "_model")][0]._model

@@ -44,8 +44,8 @@ BOKEH_BUNDLES = ["bokeh", "bokeh-widgets"]  # no gl, tables, mathjax or api bund
 
 
 def _bokeh_files():
-    js = Path(bokeh.__file__).parent / "server" / "static" / "js"
-    return [(js / f"{name}.min.js", f"bokeh/{name}-{bokeh.__version__}.min.js") for name in BOKEH_BUNDLES]
+    bundles = Path(bokeh.__file__).parent / "server" / "static" / "js"
+    return [(bundles / f"{name}.min.js", f"bokeh/{name}-{bokeh.__version__}.min.js") for name in BOKEH_BUNDLES]
 
 
 @functools.cache
